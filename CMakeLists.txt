@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.16)
+# C is needed because Debian's VTK (pulled in by PCL's CMake config) links MPI::MPI_C.
+project(pcl_grasp VERSION 0.1.0 DESCRIPTION "Object classification and grasp estimation for PCL" LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(PCL_GRASP_BUILD_TESTS "Build the unit tests" ON)
+option(PCL_GRASP_BUILD_APPS "Build the command-line apps" ON)
+option(PCL_GRASP_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(cmake/pcl_grasp_dependencies.cmake)
+include(cmake/pcl_grasp_module.cmake)
+
+add_subdirectory(pcl_grasp)
+add_subdirectory(filters)
+foreach(module features classifiers grasping)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+# The umbrella target a user links: pcl_grasp::pcl_grasp.
+add_library(pcl_grasp INTERFACE)
+get_property(PCL_GRASP_MODULE_TARGETS GLOBAL PROPERTY PCL_GRASP_MODULES)
+target_link_libraries(pcl_grasp INTERFACE ${PCL_GRASP_MODULE_TARGETS})
+install(TARGETS pcl_grasp EXPORT pcl_grasp_targets)
+
+if(PCL_GRASP_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_grasp/models)
+
+configure_package_config_file(cmake/pcl_grasp-config.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/pcl_grasp-config.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_grasp)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/pcl_grasp-config-version.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(EXPORT pcl_grasp_targets NAMESPACE pcl_grasp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_grasp)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/pcl_grasp-config.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/pcl_grasp-config-version.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_grasp)
+
+if(PCL_GRASP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(PCL_GRASP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.16)
+project(pcl_grasp_consumer C CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(pcl_grasp REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer pcl_grasp::pcl_grasp)
