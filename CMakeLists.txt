@@ -10,6 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(PCL_GRASP_BUILD_TESTS "Build the unit tests" ON)
 option(PCL_GRASP_BUILD_APPS "Build the command-line apps" ON)
 option(PCL_GRASP_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
@@ -20,6 +21,8 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(GNUInstallDirs)
+# Installed apps and libraries find the project's own shared libraries without LD_LIBRARY_PATH.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(CMakePackageConfigHelpers)
 include(cmake/pcl_grasp_dependencies.cmake)
 include(cmake/pcl_grasp_module.cmake)
