@@ -169,3 +169,19 @@ TEST(MeshSampler, ZeroPointsIsAParameterError)
   pcl::PointCloud<pcl::PointXYZ> cloud;
   EXPECT_THROW(sampler.sample(cloud), pcl_grasp::ParameterError);
 }
+
+TEST(MeshSampler, CountAboveTheLimitIsAParameterErrorNotAnAllocation)
+{
+  MeshSampler sampler;
+  sampler.setInputMesh(std::make_shared<const TriangleMesh>(trianglesOfVeryDifferentAreas()));
+  sampler.setParameters({MeshSampler::kMaxPoints + 1, 1});
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  try {
+    sampler.sample(cloud);
+    FAIL() << "no ParameterError";
+  }
+  catch (const pcl_grasp::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("num_points"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(cloud.empty());
+}

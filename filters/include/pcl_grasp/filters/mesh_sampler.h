@@ -32,9 +32,13 @@ public:
 
   struct Parameters
   {
-    std::size_t num_points = 5000;  ///< points to draw; > 0
+    std::size_t num_points = 5000;  ///< points to draw; in [1, kMaxPoints]
     std::uint32_t seed = 0;         ///< seed of the random engine (std::mt19937)
   };
+
+  /** Largest num_points accepted (about 1.6 GB of PointXYZ): a count from outside cannot exhaust
+   * memory. */
+  static constexpr std::size_t kMaxPoints = 100'000'000;
 
   void setInputMesh(const TriangleMesh::ConstPtr& mesh) { mesh_ = mesh; }
   const TriangleMesh::ConstPtr& getInputMesh() const { return mesh_; }
@@ -42,7 +46,7 @@ public:
   const Parameters& getParameters() const { return parameters_; }
 
   /** Draws the points. Throws InputError for a missing mesh, one without triangles, or one whose
-   * total area is zero or not finite; ParameterError for num_points == 0. */
+   * total area is zero or not finite; ParameterError for num_points outside [1, kMaxPoints]. */
   template <typename PointT>
   void sample(pcl::PointCloud<PointT>& output);
 

@@ -20,6 +20,10 @@ namespace pcl_grasp
  * triangle it hits wins regardless of winding (meshes from the wild are often inconsistently
  * wound). A hit whose depth (camera z, as a Kinect reports it, not the range) lies outside
  * [min_depth_m, max_depth_m] gives no measurement, but still occludes what is behind it.
+ * Geometry within 1 mm of the camera plane is ignored; a triangle that crosses that plane is
+ * clipped for its pixel bounds only and otherwise ray-cast whole, so its visible part is exact.
+ * Rendering is a CPU ray cast per pixel over each triangle's projected bounding box with a depth
+ * buffer (about 25 ms for 640 x 480 pixels and 20k triangles filling a third of the image).
  *
  * The camera frame is the optical one (x right, y down, z forward). The output cloud is in the
  * world frame, with sensor_origin_ = eye and sensor_orientation_ = the camera-to-world rotation,
@@ -114,8 +118,10 @@ public:
 
 private:
   void validateParameters() const;
-  /** Fills depth_image_ and triangle_image_ from the mesh, before range limits and noise. */
-  void render(const Eigen::Affine3d& world_to_camera);
+  /** Validates, then fills depth_image_, triangle_image_ and the camera pose for scan(). */
+  void renderAndMeasure();
+  /** Nearest hit of each pixel ray, before range limits and noise. */
+  void render();
   /** Drops depths out of range, adds noise, counts the visible pixels. */
   void measure();
 
@@ -124,6 +130,9 @@ private:
   std::vector<float> depth_image_;
   std::vector<int> triangle_image_;
   std::size_t visible_pixel_count_ = 0;
+  // Pose of the last scan in double, so that rendering and back-projection agree to 1e-12 m.
+  Eigen::Matrix3d camera_rotation_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d camera_origin_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace pcl_grasp

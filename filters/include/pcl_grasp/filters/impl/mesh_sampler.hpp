@@ -21,8 +21,9 @@ MeshSampler::sample(pcl::PointCloud<PointT>& output)
     throw InputError(who + ": no input mesh set");
   if (mesh_->triangles.empty())
     throw InputError(who + ": the mesh has no triangles");
-  if (parameters_.num_points == 0)
-    throw ParameterError(who + ": num_points must be > 0");
+  if (parameters_.num_points == 0 || parameters_.num_points > kMaxPoints)
+    throw ParameterError(who + ": num_points must be in [1, " + std::to_string(kMaxPoints) +
+                         "], got " + std::to_string(parameters_.num_points));
 
   const std::size_t n_tri = mesh_->triangles.size();
   std::vector<double> cumulative_area(n_tri);
