@@ -1,0 +1,43 @@
+#pragma once
+
+#include <pcl_grasp/io/file_format.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace pcl_grasp
+{
+namespace io
+{
+/** Bounds on what a reader accepts, so that a corrupt or hostile file cannot exhaust memory. Every
+ * count a file declares is also checked against the bytes that actually follow it. */
+struct ReadLimits
+{
+  std::uint64_t max_file_bytes = 2ull
+                                 << 30;     ///< largest file (and decompressed PCD payload), bytes
+  std::uint64_t max_elements = 50'000'000;  ///< most vertices, and most faces, in one file
+};
+
+/** Raw geometry of a file: vertices (file units), triangles (empty for a point set), optional
+ * per-vertex normals/colours if present.
+ *
+ * normals and colors are either empty or hold one entry per point. Polygons are fan-triangulated.
+ * Points with a non-finite coordinate are removed (with the faces using them) and counted. */
+struct Geometry
+{
+  std::vector<Eigen::Vector3f> points;
+  std::vector<Eigen::Vector3i> triangles;
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<Eigen::Matrix<std::uint8_t, 3, 1>> colors;
+  FileFormat format = FileFormat::ply;
+  std::size_t dropped_non_finite = 0;  ///< points removed for a NaN or infinite coordinate
+  std::size_t dropped_faces = 0;       ///< faces removed: fewer than 3 corners, or a removed point
+
+  bool isMesh() const { return !triangles.empty(); }
+};
+
+}  // namespace io
+}  // namespace pcl_grasp

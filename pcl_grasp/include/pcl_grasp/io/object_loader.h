@@ -1,0 +1,38 @@
+#pragma once
+
+#include <pcl_grasp/io/load_options.h>
+
+#include <pcl/point_cloud.h>
+
+#include <string>
+
+namespace pcl_grasp
+{
+namespace io
+{
+/** Loads an object file (PCD, PLY, OBJ, STL, OFF) as a point cloud in metres, +Z up.
+ *
+ * A file with faces is sampled by area into options.mesh_points points (MeshSampler, seeded with
+ * options.seed, so a seed always gives the same cloud); a point file (PCD, PLY without faces,
+ * OBJ/OFF with only vertices) is returned as its points. Every point is mapped by
+ * p = scale_to_m * (rotation * p_file).
+ *
+ * pcl::PointNormal: sampled points get their triangle's outward normal; file points get the file's
+ * normals (rotated), or NaN normals when the file has none (report->has_normals tells).
+ * pcl::PointXYZRGB: the file's colours (interpolated across a triangle when sampled), else black.
+ *
+ * \code
+ * pcl_grasp::io::LoadOptions options;
+ * options.scale_to_m = pcl_grasp::io::parseUnitScale("mm");
+ * options.rotation = pcl_grasp::io::upAxisRotation("+Y");
+ * auto cloud = pcl_grasp::io::loadObject<pcl::PointXYZ>("mug.stl", options);
+ * \endcode
+ *
+ * Throws InputError "<path>: ..." for a file that cannot be read, ParameterError for invalid
+ * options. */
+template <typename PointT>
+typename pcl::PointCloud<PointT>::Ptr
+loadObject(const std::string& path, const LoadOptions& options = {}, LoadReport* report = nullptr);
+
+}  // namespace io
+}  // namespace pcl_grasp

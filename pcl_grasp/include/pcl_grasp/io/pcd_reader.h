@@ -1,0 +1,23 @@
+#pragma once
+
+#include <pcl_grasp/io/geometry.h>
+
+#include <string>
+
+namespace pcl_grasp
+{
+namespace io
+{
+/** Parses a PCD file held in memory; name (normally the path) prefixes every error message.
+ *
+ * PCL's PCD, v0.5 to v0.7: DATA ascii, binary and binary_compressed (LZF). Fields x y z are
+ * required; normal_x normal_y normal_z and rgb / rgba are read when present. The header is checked
+ * for consistency (WIDTH * HEIGHT == POINTS, SIZE/TYPE/COUNT per field) and against the bytes
+ * that follow before anything is allocated.
+ *
+ * Throws InputError "<name>: <problem>" for malformed, truncated or inconsistent content,
+ * out-of-range face indices, or a file with no (finite) points. */
+Geometry readPcd(const std::string& bytes, const std::string& name, const ReadLimits& limits = {});
+
+}  // namespace io
+}  // namespace pcl_grasp

@@ -1,0 +1,36 @@
+#include <pcl_grasp/io/geometry_reader.h>
+#include <pcl_grasp/io/mesh_loader.h>
+
+#include "reader_detail.h"
+
+namespace pcl_grasp
+{
+namespace io
+{
+TriangleMesh
+toTriangleMesh(const Geometry& geometry)
+{
+  TriangleMesh mesh;
+  mesh.vertices = geometry.points;
+  mesh.triangles = geometry.triangles;
+  return mesh;
+}
+
+TriangleMesh
+loadMesh(const std::string& path, const LoadOptions& options)
+{
+  validateLoadOptions(options);
+  Geometry geometry = readGeometry(path, options.limits);
+  if (!geometry.isMesh())
+    detail::fail(path, "no faces (a point set of " + std::to_string(geometry.points.size()) +
+                           " points" +
+                           (geometry.dropped_faces > 0
+                                ? ", " + std::to_string(geometry.dropped_faces) + " faces dropped"
+                                : std::string()) +
+                           "); a mesh is needed");
+  transformGeometry(geometry, options);
+  return toTriangleMesh(geometry);
+}
+
+}  // namespace io
+}  // namespace pcl_grasp

@@ -1,0 +1,214 @@
+#include <pcl_grasp/io/stl_reader.h>
+
+#include "reader_detail.h"
+
+#include <array>
+#include <cstring>
+#include <unordered_map>
+
+namespace pcl_grasp
+{
+namespace io
+{
+namespace
+{
+using detail::fail;
+
+constexpr std::size_t kBinaryHeaderBytes = 84;
+constexpr std::size_t kBinaryTriangleBytes = 50;
+
+/** Merges bitwise-identical corners into one vertex (STL stores every corner separately). */
+class VertexWelder
+{
+public:
+  VertexWelder(Geometry& geometry, const ReadLimits& limits, const std::string& name)
+  : geometry_(geometry), limits_(limits), name_(name)
+  {}
+
+  int index(const Eigen::Vector3f& p)
+  {
+    Key key;
+    for (int k = 0; k < 3; ++k) {
+      const float value = p[k] + 0.f;  // -0 and +0 weld
+      std::memcpy(&key[k], &value, sizeof(float));
+    }
+    const auto [it, inserted] = map_.emplace(key, static_cast<int>(geometry_.points.size()));
+    if (inserted) {
+      if (geometry_.points.size() >= detail::maxCollected(limits_))
+        detail::checkElementLimit(geometry_.points.size() + 1, limits_, name_, "vertices");
+      geometry_.points.push_back(p);
+    }
+    return it->second;
+  }
+
+private:
+  using Key = std::array<std::uint32_t, 3>;
+  struct KeyHash
+  {
+    std::size_t operator()(const Key& k) const
+    {
+      std::uint64_t h = 1469598103934665603ull;
+      for (const std::uint32_t v : k)
+        h = (h ^ v) * 1099511628211ull;
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+
+  Geometry& geometry_;
+  const ReadLimits& limits_;
+  const std::string& name_;
+  std::unordered_map<Key, int, KeyHash> map_;
+};
+
+bool
+looksLikeText(std::string_view head)
+{
+  for (const char c : head) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && u != '\t' && u != '\n' && u != '\r' && u != '\f' && u != '\v') || u == 0x7f)
+      return false;
+  }
+  return true;
+}
+
+std::uint32_t
+loadLittleEndianU32(const unsigned char* b)
+{
+  return static_cast<std::uint32_t>(b[0]) | (static_cast<std::uint32_t>(b[1]) << 8) |
+         (static_cast<std::uint32_t>(b[2]) << 16) | (static_cast<std::uint32_t>(b[3]) << 24);
+}
+
+float
+loadLittleEndianFloat(const unsigned char* b)
+{
+  const std::uint32_t bits = loadLittleEndianU32(b);
+  float value;
+  std::memcpy(&value, &bits, sizeof(float));
+  return value;
+}
+
+Geometry
+readBinaryStl(const std::string& bytes, const std::string& name, const ReadLimits& limits)
+{
+  if (bytes.size() < kBinaryHeaderBytes)
+    fail(name, "truncated: a binary STL needs an 84-byte header, the file has " +
+                   std::to_string(bytes.size()) + " bytes");
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::uint64_t n = loadLittleEndianU32(data + 80);
+  const std::uint64_t available = bytes.size() - kBinaryHeaderBytes;
+  if (n * kBinaryTriangleBytes > available)
+    fail(name, "STL header declares " + std::to_string(n) + " triangles but the file holds only " +
+                   std::to_string(available) + " bytes of data (" +
+                   std::to_string(available / kBinaryTriangleBytes) + " triangles)");
+  detail::checkElementLimit(n, limits, name, "triangles");
+  Geometry geometry;
+  VertexWelder welder(geometry, limits, name);
+  geometry.triangles.reserve(n);
+  for (std::uint64_t t = 0; t < n; ++t) {
+    const unsigned char* record = data + kBinaryHeaderBytes + t * kBinaryTriangleBytes;
+    Eigen::Vector3i triangle;
+    for (int c = 0; c < 3; ++c) {
+      const unsigned char* corner = record + 12 * (c + 1);  // after the facet normal
+      triangle[c] = welder.index({loadLittleEndianFloat(corner), loadLittleEndianFloat(corner + 4),
+                                  loadLittleEndianFloat(corner + 8)});
+    }
+    geometry.triangles.push_back(triangle);
+  }
+  return geometry;
+}
+
+Geometry
+readAsciiStl(const std::string& bytes, const std::string& name, const ReadLimits& limits)
+{
+  Geometry geometry;
+  VertexWelder welder(geometry, limits, name);
+  detail::TokenReader tokens(bytes, name);
+  std::string_view token;
+  auto expect = [&](std::string_view keyword, const char* context) {
+    if (!tokens.next(token))
+      fail(name, std::string("truncated: the file ends inside ") + context);
+    if (!detail::equalsIgnoreCase(token, keyword))
+      fail(name, detail::atLine(tokens.lineNumber()) + "expected '" + std::string(keyword) +
+                     "' in " + context + ", found " + detail::quote(token));
+  };
+  auto number = [&](const char* context) {
+    float value = 0.f;
+    if (!tokens.next(token))
+      fail(name, std::string("truncated: the file ends inside ") + context);
+    if (!detail::parseFloat(token, value))
+      fail(name, detail::atLine(tokens.lineNumber()) + "bad number " + detail::quote(token) +
+                     " in " + context);
+    return value;
+  };
+
+  std::vector<int> corners;
+  bool in_solid = false;
+  std::size_t facet = 0;
+  while (tokens.next(token)) {
+    if (!in_solid) {
+      if (!detail::equalsIgnoreCase(token, "solid"))
+        fail(name, detail::atLine(tokens.lineNumber()) + "expected 'solid', found " +
+                       detail::quote(token));
+      tokens.skipLine();  // the solid's name
+      in_solid = true;
+      continue;
+    }
+    if (detail::equalsIgnoreCase(token, "endsolid")) {
+      tokens.skipLine();
+      in_solid = false;
+      continue;
+    }
+    if (!detail::equalsIgnoreCase(token, "facet"))
+      fail(name, detail::atLine(tokens.lineNumber()) + "expected 'facet' or 'endsolid', found " +
+                     detail::quote(token));
+    const std::string context = "facet " + std::to_string(facet);
+    expect("normal", context.c_str());
+    for (int k = 0; k < 3; ++k)
+      number(context.c_str());
+    expect("outer", context.c_str());
+    expect("loop", context.c_str());
+    corners.clear();
+    for (;;) {
+      if (!tokens.next(token))
+        fail(name, "truncated: the file ends inside " + context);
+      if (detail::equalsIgnoreCase(token, "endloop"))
+        break;
+      if (!detail::equalsIgnoreCase(token, "vertex"))
+        fail(name, detail::atLine(tokens.lineNumber()) + "expected 'vertex' or 'endloop' in " +
+                       context + ", found " + detail::quote(token));
+      Eigen::Vector3f p;
+      for (int k = 0; k < 3; ++k)
+        p[k] = number(context.c_str());
+      if (corners.size() >= detail::kMaxPolygonCorners)
+        fail(name, context + " has more than " + std::to_string(detail::kMaxPolygonCorners) +
+                       " vertices");
+      corners.push_back(welder.index(p));
+    }
+    expect("endfacet", context.c_str());
+    detail::addPolygon(corners, geometry);
+    if (geometry.triangles.size() > detail::maxCollected(limits))
+      detail::checkElementLimit(geometry.triangles.size(), limits, name, "triangles");
+    ++facet;
+  }
+  if (in_solid)
+    fail(name, "truncated: no 'endsolid' after " + std::to_string(facet) + " facets");
+  return geometry;
+}
+}  // namespace
+
+Geometry
+readStl(const std::string& bytes, const std::string& name, const ReadLimits& limits)
+{
+  // Some binary STLs start with "solid" too; their float data is never all text.
+  const bool starts_solid =
+      bytes.size() >= 5 && detail::equalsIgnoreCase(bytes.substr(0, 5), "solid");
+  const bool ascii = starts_solid && looksLikeText(std::string_view(bytes).substr(0, 1024));
+  Geometry geometry =
+      ascii ? readAsciiStl(bytes, name, limits) : readBinaryStl(bytes, name, limits);
+  detail::finalizeGeometry(geometry, name);
+  geometry.format = FileFormat::stl;
+  return geometry;
+}
+
+}  // namespace io
+}  // namespace pcl_grasp
