@@ -1,16 +1,43 @@
-// A user's program: links pcl_grasp::pcl_grasp from an install tree and uses a stage of each module.
-#include <pcl_grasp/triangle_mesh.h>
+// A user's program: links pcl_grasp::pcl_grasp from an install tree and chains stages of each module
+// with PCL: generate a mesh, write it, load it back (sampled, in mm with Y up), align it upright.
+#include <pcl_grasp/filters/upright_alignment.h>
+#include <pcl_grasp/io/object_loader.h>
+#include <pcl_grasp/io/ply_writer.h>
+#include <pcl_grasp/synthetic/primitives.h>
 
+#include <pcl/common/common.h>
+#include <pcl/point_types.h>
+
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 
 int
 main()
 {
-  pcl_grasp::TriangleMesh mesh;
-  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  mesh.triangles = {{0, 1, 2}};
-  if (mesh.surfaceArea() != 0.5)
-    return 1;
-  std::cout << "consumer: ok" << std::endl;
-  return 0;
+  // A 40 x 60 x 100 mm box whose up axis is the file's +Y.
+  pcl_grasp::TriangleMesh box = pcl_grasp::synthetic::makeBox(40.f, 60.f, 100.f);
+  Eigen::Affine3f z_to_y = Eigen::Affine3f(Eigen::AngleAxisf(-M_PI / 2, Eigen::Vector3f::UnitX()));
+  box.transform(z_to_y);
+  const std::string path = "consumer_box.ply";
+  pcl_grasp::io::writePlyMesh(path, box);
+
+  pcl_grasp::io::LoadOptions options;
+  options.scale_to_m = pcl_grasp::io::parseUnitScale("mm");
+  options.rotation = pcl_grasp::io::upAxisRotation("+Y");
+  options.mesh_points = 2000;
+  auto cloud = pcl_grasp::io::loadObject<pcl::PointXYZ>(path, options);
+  std::remove(path.c_str());
+
+  pcl_grasp::UprightAlignment<pcl::PointXYZ> align;
+  align.setInputCloud(cloud);
+  pcl::PointCloud<pcl::PointXYZ> upright;
+  align.filter(upright);
+
+  pcl::PointXYZ lo, hi;
+  pcl::getMinMax3D(upright, lo, hi);
+  const bool ok = upright.size() == 2000 && std::abs(lo.z) < 1e-6f && std::abs(hi.z - 0.1f) < 1e-4f;
+  std::cout << (ok ? "consumer: ok" : "consumer: wrong result") << " (" << upright.size()
+            << " points, height " << hi.z - lo.z << " m)" << std::endl;
+  return ok ? 0 : 1;
 }

@@ -1,0 +1,144 @@
+// Filter stages at 1k to 1M points: mesh sampling, virtual scanning, voxel grid, outlier removal and
+// the alignments.
+#include <pcl_grasp/filters/filter_stages.h>
+#include <pcl_grasp/filters/mesh_sampler.h>
+#include <pcl_grasp/filters/principal_axes_alignment.h>
+#include <pcl_grasp/filters/upright_alignment.h>
+#include <pcl_grasp/filters/virtual_scanner.h>
+#include <pcl_grasp/synthetic/household_objects.h>
+#include <pcl_grasp/synthetic/primitives.h>
+
+#include <pcl/point_types.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+
+namespace
+{
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+const pcl_grasp::TriangleMesh::ConstPtr&
+mugMesh()
+{
+  static const auto mesh =
+      std::make_shared<const pcl_grasp::TriangleMesh>(pcl_grasp::synthetic::makeObject("mug"));
+  return mesh;
+}
+
+/** A surface sample of the generated mug with n points (cached: setup is not timed). */
+const Cloud::ConstPtr&
+mugCloud(std::int64_t n)
+{
+  static std::map<std::int64_t, Cloud::ConstPtr> cache;
+  auto& cloud = cache[n];
+  if (!cloud) {
+    pcl_grasp::MeshSampler sampler;
+    sampler.setInputMesh(mugMesh());
+    sampler.setParameters({static_cast<std::size_t>(n), 7});
+    auto sampled = std::make_shared<Cloud>();
+    sampler.sample(*sampled);
+    cloud = sampled;
+  }
+  return cloud;
+}
+
+void
+sizes(benchmark::internal::Benchmark* b)
+{
+  b->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
+}
+
+void
+BM_MeshSampler(benchmark::State& state)
+{
+  pcl_grasp::MeshSampler sampler;
+  sampler.setInputMesh(mugMesh());
+  sampler.setParameters({static_cast<std::size_t>(state.range(0)), 1});
+  Cloud cloud;
+  for (auto _ : state) {
+    sampler.sample(cloud);
+    benchmark::DoNotOptimize(cloud.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_MeshSampler)->Apply(sizes);
+
+/** A 640 x 480 view of a sphere tessellated into about range(0) triangles. */
+void
+BM_VirtualScanner(benchmark::State& state)
+{
+  const int rings = std::max(2, static_cast<int>(std::sqrt(state.range(0) / 4.0)));
+  pcl_grasp::VirtualScanner scanner;
+  scanner.setInputMesh(std::make_shared<const pcl_grasp::TriangleMesh>(
+      pcl_grasp::synthetic::makeSphere(0.05f, 2 * rings, rings + 1)));
+  pcl_grasp::VirtualScanner::Parameters p;
+  pcl_grasp::VirtualScanner::lookAtSpherical(p, {0.f, 0.f, 0.05f}, 0.3f, 0.5f, 0.8f);
+  p.add_noise = true;
+  scanner.setParameters(p);
+  Cloud cloud;
+  for (auto _ : state) {
+    scanner.scan(cloud);
+    benchmark::DoNotOptimize(cloud.data());
+  }
+  state.counters["triangles"] = static_cast<double>(scanner.getInputMesh()->triangles.size());
+  state.counters["points"] = static_cast<double>(cloud.size());
+}
+BENCHMARK(BM_VirtualScanner)->Apply(sizes);
+
+void
+runStage(benchmark::State& state, const pcl_grasp::FilterStage<pcl::PointXYZ>::Ptr& stage)
+{
+  const auto& input = mugCloud(state.range(0));
+  Cloud output;
+  for (auto _ : state) {
+    stage->apply(input, output);
+    benchmark::DoNotOptimize(output.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.counters["out_points"] = static_cast<double>(output.size());
+}
+
+void
+BM_VoxelGrid(benchmark::State& state)
+{
+  runStage(state, pcl_grasp::makeVoxelGridStage<pcl::PointXYZ>({0.003f, 1}));
+}
+BENCHMARK(BM_VoxelGrid)->Apply(sizes);
+
+void
+BM_OutlierRemoval(benchmark::State& state)
+{
+  runStage(state, pcl_grasp::makeOutlierRemovalStage<pcl::PointXYZ>({20, 2.0}));
+}
+BENCHMARK(BM_OutlierRemoval)->Apply(sizes);
+
+void
+BM_CropBox(benchmark::State& state)
+{
+  pcl_grasp::CropBoxParameters p;
+  p.min_m = Eigen::Vector3f(-0.2f, -0.2f, 0.01f);
+  p.max_m = Eigen::Vector3f(0.2f, 0.2f, 0.5f);
+  runStage(state, pcl_grasp::makeCropBoxStage<pcl::PointXYZ>(p));
+}
+BENCHMARK(BM_CropBox)->Apply(sizes);
+
+void
+BM_UprightAlignment(benchmark::State& state)
+{
+  pcl_grasp::UprightAlignmentParameters p;
+  p.normalize_yaw = true;
+  runStage(state, pcl_grasp::makeUprightAlignmentStage<pcl::PointXYZ>(p));
+}
+BENCHMARK(BM_UprightAlignment)->Apply(sizes);
+
+void
+BM_PrincipalAxesAlignment(benchmark::State& state)
+{
+  runStage(state, pcl_grasp::makePrincipalAxesAlignmentStage<pcl::PointXYZ>());
+}
+BENCHMARK(BM_PrincipalAxesAlignment)->Apply(sizes);
+}  // namespace
+
+BENCHMARK_MAIN();
