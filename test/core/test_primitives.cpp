@@ -3,38 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include "mesh_checks.h"
+
 #include <cmath>
-#include <map>
-#include <utility>
 
-namespace
-{
-/** Signed volume by the divergence theorem: positive only if the mesh is closed and wound outward. */
-double
-signedVolume(const pcl_grasp::TriangleMesh& mesh)
-{
-  double volume = 0.0;
-  for (const auto& t : mesh.triangles)
-    volume += mesh.vertices[t[0]].cast<double>().dot(
-                  mesh.vertices[t[1]].cast<double>().cross(mesh.vertices[t[2]].cast<double>())) /
-              6.0;
-  return volume;
-}
-
-/** Every directed edge appears once and its reverse once: the surface is closed and consistent. */
-bool
-isWatertight(const pcl_grasp::TriangleMesh& mesh)
-{
-  std::map<std::pair<int, int>, int> edges;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k)
-      ++edges[{t[k], t[(k + 1) % 3]}];
-  for (const auto& [edge, count] : edges)
-    if (count != 1 || edges.count({edge.second, edge.first}) == 0)
-      return false;
-  return true;
-}
-}  // namespace
+using mesh_checks::isWatertight;
+using mesh_checks::signedVolume;
 
 TEST(Primitives, BoxIsClosedWithExactVolumeAndArea)
 {

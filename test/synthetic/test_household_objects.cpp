@@ -74,6 +74,21 @@ mugParts(const syn::MugParameters& parameters)
     std::swap(parts[0], parts[1]);
   return {parts[0], parts[1]};
 }
+
+/** Material volume of a tapered cup or glass (a frustum with a frustum-shaped cavity above its floor),
+ * for the lathe's n-gon cross-section. */
+template <typename TaperedParameters>
+double
+hollowFrustumVolume(const TaperedParameters& p)
+{
+  const double floor_outer =
+      p.bottom_radius + (p.top_radius - p.bottom_radius) * p.bottom_thickness / p.height;
+  const double material =
+      frustumVolume(p.bottom_radius, p.top_radius, p.height) -
+      frustumVolume(floor_outer - p.wall_thickness, p.top_radius - p.wall_thickness,
+                    p.height - p.bottom_thickness);
+  return polygonFactor(p.segments) * material;
+}
 }  // namespace
 
 TEST(HouseholdObjects, EveryKindIsClosedStandsOnTheTableAndHasVolume)
@@ -107,13 +122,7 @@ TEST(HouseholdObjects, CanIsACylinder)
 TEST(HouseholdObjects, CupIsAHollowFrustum)
 {
   syn::CupParameters p;
-  const double floor_outer =
-      p.bottom_radius + (p.top_radius - p.bottom_radius) * p.bottom_thickness / p.height;
-  const double material =
-      frustumVolume(p.bottom_radius, p.top_radius, p.height) -
-      frustumVolume(floor_outer - p.wall_thickness, p.top_radius - p.wall_thickness,
-                    p.height - p.bottom_thickness);
-  const double expected = polygonFactor(p.segments) * material;
+  const double expected = hollowFrustumVolume(p);
   const auto cup = syn::makeCup(p);
   EXPECT_NEAR(signedVolume(cup), expected, 1e-4 * expected);
   const Bounds b = boundsOf(cup);
@@ -124,13 +133,7 @@ TEST(HouseholdObjects, CupIsAHollowFrustum)
 TEST(HouseholdObjects, GlassIsAHollowFrustumWithAThickBase)
 {
   syn::GlassParameters p;
-  const double floor_outer =
-      p.bottom_radius + (p.top_radius - p.bottom_radius) * p.bottom_thickness / p.height;
-  const double material =
-      frustumVolume(p.bottom_radius, p.top_radius, p.height) -
-      frustumVolume(floor_outer - p.wall_thickness, p.top_radius - p.wall_thickness,
-                    p.height - p.bottom_thickness);
-  const double expected = polygonFactor(p.segments) * material;
+  const double expected = hollowFrustumVolume(p);
   const auto glass = syn::makeGlass(p);
   EXPECT_NEAR(signedVolume(glass), expected, 1e-4 * expected);
   EXPECT_FLOAT_EQ(boundsOf(glass).max.z(), p.height);
