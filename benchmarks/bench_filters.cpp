@@ -8,6 +8,8 @@
 #include <pcl_grasp/synthetic/household_objects.h>
 #include <pcl_grasp/synthetic/primitives.h>
 
+#include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/filters/voxel_grid.h>
 #include <pcl/point_types.h>
 
 #include <benchmark/benchmark.h>
@@ -106,6 +108,41 @@ BM_VoxelGrid(benchmark::State& state)
   runStage(state, pcl_grasp::makeVoxelGridStage<pcl::PointXYZ>({0.003f, 1}));
 }
 BENCHMARK(BM_VoxelGrid)->Apply(sizes);
+
+/** PCL's own filter called directly: the stage's overhead (the finite-point pass, checks) is the
+ * difference. */
+template <typename PclFilter>
+void
+runPclFilter(benchmark::State& state, PclFilter& filter)
+{
+  filter.setInputCloud(mugCloud(state.range(0)));
+  Cloud output;
+  for (auto _ : state) {
+    filter.filter(output);
+    benchmark::DoNotOptimize(output.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.counters["out_points"] = static_cast<double>(output.size());
+}
+
+void
+BM_PclVoxelGrid(benchmark::State& state)
+{
+  pcl::VoxelGrid<pcl::PointXYZ> filter;
+  filter.setLeafSize(0.003f, 0.003f, 0.003f);
+  runPclFilter(state, filter);
+}
+BENCHMARK(BM_PclVoxelGrid)->Apply(sizes);
+
+void
+BM_PclOutlierRemoval(benchmark::State& state)
+{
+  pcl::StatisticalOutlierRemoval<pcl::PointXYZ> filter;
+  filter.setMeanK(20);
+  filter.setStddevMulThresh(2.0);
+  runPclFilter(state, filter);
+}
+BENCHMARK(BM_PclOutlierRemoval)->Apply(sizes);
 
 void
 BM_OutlierRemoval(benchmark::State& state)
