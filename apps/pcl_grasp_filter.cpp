@@ -1,12 +1,12 @@
 // Loads an object file, runs the filter stages and prints what each one left.
 #include "app_main.h"
+#include "save_cloud.h"
 
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/filters/filter_stages.h>
 #include <pcl_grasp/io/object_loader.h>
 
 #include <pcl/common/common.h>
-#include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
 #include <boost/program_options.hpp>
@@ -162,8 +162,7 @@ main(int argc, char** argv)
                 hi.y, lo.z, hi.z);
     std::printf("  size (m):   %.4f x %.4f x %.4f\n", hi.x - lo.x, hi.y - lo.y, hi.z - lo.z);
     if (!output.empty()) {
-      if (pcl::io::savePCDFileBinary(output, *cloud) != 0)
-        throw pcl_grasp::InputError(output + ": cannot write");
+      pcl_grasp_apps::saveCloud(output, *cloud);
       std::cout << "  wrote " << output << std::endl;
     }
     return 0;

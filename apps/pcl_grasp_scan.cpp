@@ -1,5 +1,6 @@
 // pcl_grasp_scan: a mesh in, a full surface sample or N partial depth-camera views out, as PCD.
 #include "app_main.h"
+#include "save_cloud.h"
 
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/filters/mesh_sampler.h>
@@ -68,21 +69,6 @@ placeOnTable(pcl_grasp::TriangleMesh& mesh, float& height_m)
   height_m = hi.z() - lo.z();
 }
 
-template <typename PointT>
-void
-save(const std::string& path, const pcl::PointCloud<PointT>& cloud)
-{
-  int status = -1;
-  try {
-    status = pcl::io::savePCDFileBinary(path, cloud);
-  }
-  catch (const std::exception& e) {
-    throw pcl_grasp::InputError(path + ": cannot write (" + e.what() + ")");
-  }
-  if (status != 0)
-    throw pcl_grasp::InputError(path + ": cannot write");
-}
-
 /** Runs a stage on the mesh read from input, naming the file in the stage's input errors
  * (a degenerate mesh). */
 template <typename Stage>
@@ -107,7 +93,7 @@ writeSample(const std::string& input, const pcl_grasp::TriangleMesh::ConstPtr& m
   sampler.setParameters({points, seed});
   pcl::PointCloud<PointT> cloud;
   onMeshOf(input, [&]() { sampler.sample(cloud); });
-  save(output, cloud);
+  pcl_grasp_apps::saveCloud(output, cloud);
   std::cout << output << ": " << cloud.size() << " points" << std::endl;
 }
 
@@ -158,7 +144,7 @@ writeViews(const std::string& input, const pcl_grasp::TriangleMesh::ConstPtr& me
       throw pcl_grasp::InputError(path + ": view " + std::to_string(k) + " (" + pose +
                                   ") sees nothing; check --units and the distance and depth "
                                   "ranges");
-    save(path, cloud);
+    pcl_grasp_apps::saveCloud(path, cloud);
     std::cout << path << ": " << cloud.size() << " points (" << pose << ")" << std::endl;
   }
 }

@@ -140,3 +140,15 @@ TEST(ScanApp, BadViewRangeIsAnErrorNamingTheOption)
   EXPECT_NE(status, 0);
   EXPECT_NE(output.find("--elevation-min"), std::string::npos) << output;
 }
+
+TEST(ScanApp, MissingOutputFolderIsAnErrorNamingTheFolder)
+{
+  TempDir dir;
+  const std::string mesh = writeBox(dir);
+  const std::string folder = dir.file("no_such_folder");
+  int status = -1;
+  const std::string output = scan("'" + mesh + "' -o '" + folder + "/out.pcd'", status);
+  EXPECT_NE(status, 0);
+  EXPECT_NE(output.find("folder " + folder + " does not exist"), std::string::npos) << output;
+  EXPECT_EQ(std::count(output.begin(), output.end(), '\n'), 1) << output;
+}
