@@ -1,0 +1,5 @@
+file(GLOB feature_sources CONFIGURE_DEPENDS src/*.cpp)
+if(feature_sources)
+  pcl_grasp_add_module(features SOURCES ${feature_sources} DEPENDS pcl_grasp_core ${OpenCV_LIBS})
+  target_include_directories(pcl_grasp_features SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+endif()
