@@ -16,8 +16,16 @@ namespace pcl_grasp
 {
 namespace io
 {
-std::string
-readFileBytes(const std::string& path, const ReadLimits& limits)
+namespace
+{
+// Files up to this size keep their read buffer for the thread's next load. Reading into fresh
+// memory costs a page fault per 4 KiB (and glibc hands large blocks back to the OS on free), which
+// dominated the load time of large files; reusing the buffer makes repeated loads linear.
+constexpr std::size_t kMaxRetainedBytes = 16u << 20;
+
+/** Reads the whole file into bytes (resized to the file size; its capacity is reused). */
+void
+readFileInto(const std::string& path, const ReadLimits& limits, std::string& bytes)
 {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -40,11 +48,42 @@ readFileBytes(const std::string& path, const ReadLimits& limits)
   std::ifstream in(path, std::ios::binary);
   if (!in)
     detail::fail(path, std::string("cannot open: ") + std::strerror(errno));
-  std::string bytes(static_cast<std::size_t>(size), '\0');
+  bytes.resize(static_cast<std::size_t>(size));
   in.read(&bytes[0], static_cast<std::streamsize>(size));
   if (static_cast<std::uintmax_t>(in.gcount()) != size)
     detail::fail(path,
                  "read " + std::to_string(in.gcount()) + " of " + std::to_string(size) + " bytes");
+}
+
+/** The calling thread's reusable read buffer; released on scope exit when it grew too large. */
+class ScratchBuffer
+{
+public:
+  ScratchBuffer() : bytes_(buffer()) {}
+  ~ScratchBuffer()
+  {
+    if (bytes_.capacity() > kMaxRetainedBytes)
+      std::string().swap(bytes_);
+  }
+  ScratchBuffer(const ScratchBuffer&) = delete;
+  ScratchBuffer& operator=(const ScratchBuffer&) = delete;
+  std::string& bytes() { return bytes_; }
+
+private:
+  static std::string& buffer()
+  {
+    thread_local std::string bytes;
+    return bytes;
+  }
+  std::string& bytes_;
+};
+}  // namespace
+
+std::string
+readFileBytes(const std::string& path, const ReadLimits& limits)
+{
+  std::string bytes;
+  readFileInto(path, limits, bytes);
   return bytes;
 }
 
@@ -83,7 +122,9 @@ readGeometryFromBuffer(const std::string& bytes, FileFormat format, const std::s
 Geometry
 readGeometry(const std::string& path, const ReadLimits& limits)
 {
-  const std::string bytes = readFileBytes(path, limits);
+  ScratchBuffer scratch;
+  std::string& bytes = scratch.bytes();
+  readFileInto(path, limits, bytes);
   const FileFormat format = detail::detectFormat(path, bytes);
   return readGeometryFromBuffer(bytes, format, path, limits);
 }

@@ -3,6 +3,8 @@
 
 #include "reader_detail.h"
 
+#include <utility>
+
 namespace pcl_grasp
 {
 namespace io
@@ -29,7 +31,10 @@ loadMesh(const std::string& path, const LoadOptions& options)
                                 : std::string()) +
                            "); a mesh is needed");
   transformGeometry(geometry, options);
-  return toTriangleMesh(geometry);
+  TriangleMesh mesh;  // moved, not copied: geometry is not used again
+  mesh.vertices = std::move(geometry.points);
+  mesh.triangles = std::move(geometry.triangles);
+  return mesh;
 }
 
 }  // namespace io

@@ -40,15 +40,16 @@ readObj(const std::string& bytes, const std::string& name, const ReadLimits& lim
     detail::splitTokens(line, tokens);
     if (tokens.empty())
       continue;
-    const std::string where = detail::atLine(lines.lineNumber());
+    // Built only for a message: formatting it for every line cost more than parsing the line.
+    auto where = [&lines] { return detail::atLine(lines.lineNumber()); };
 
     if (tokens[0] == "v") {
       Eigen::Vector3f p;
       if (tokens.size() < 4)
-        fail(name, where + "vertex with fewer than 3 coordinates");
+        fail(name, where() + "vertex with fewer than 3 coordinates");
       for (int k = 0; k < 3; ++k)
         if (!detail::parseFloat(tokens[1 + k], p[k]))
-          fail(name, where + "bad vertex coordinate " + detail::quote(tokens[1 + k]));
+          fail(name, where() + "bad vertex coordinate " + detail::quote(tokens[1 + k]));
       if (geometry.points.size() >= detail::maxCollected(limits))
         detail::checkElementLimit(geometry.points.size() + 1, limits, name, "vertices");
       geometry.points.push_back(p);
@@ -58,7 +59,7 @@ readObj(const std::string& bytes, const std::string& name, const ReadLimits& lim
         for (int k = 0; k < 3; ++k) {
           double value = 0.0;
           if (!detail::parseDouble(tokens[4 + k], value))
-            fail(name, where + "bad vertex colour " + detail::quote(tokens[4 + k]));
+            fail(name, where() + "bad vertex colour " + detail::quote(tokens[4 + k]));
           rgb[k] = detail::colorChannel(value, true);
         }
         geometry.colors.push_back(rgb);
@@ -74,20 +75,20 @@ readObj(const std::string& bytes, const std::string& name, const ReadLimits& lim
         const std::string_view index_text = tokens[k].substr(0, tokens[k].find('/'));
         std::int64_t index = 0;
         if (!detail::parseInt64(index_text, index))
-          fail(name, where + "face " + std::to_string(face_number) + ": bad corner " +
+          fail(name, where() + "face " + std::to_string(face_number) + ": bad corner " +
                          detail::quote(tokens[k]));
         if (index == 0)
-          fail(name, where + "face " + std::to_string(face_number) +
+          fail(name, where() + "face " + std::to_string(face_number) +
                          " uses vertex index 0 (OBJ indices start at 1)");
         // Negative indices count back from the last vertex defined so far.
         const std::int64_t resolved =
             index > 0 ? index - 1 : static_cast<std::int64_t>(n_defined) + index;
         if (resolved < 0 || static_cast<std::uint64_t>(resolved) >= n_defined)
-          fail(name, where + "face " + std::to_string(face_number) + " references vertex " +
+          fail(name, where() + "face " + std::to_string(face_number) + " references vertex " +
                          std::to_string(index) + ", but only " + std::to_string(n_defined) +
                          " vertices are defined before it");
         if (corners.size() >= detail::kMaxPolygonCorners)
-          fail(name, where + "face " + std::to_string(face_number) + " has more than " +
+          fail(name, where() + "face " + std::to_string(face_number) + " has more than " +
                          std::to_string(detail::kMaxPolygonCorners) + " corners");
         corners.push_back(static_cast<int>(resolved));
       }

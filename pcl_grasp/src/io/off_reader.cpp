@@ -96,20 +96,25 @@ readOff(const std::string& bytes, const std::string& name, const ReadLimits& lim
   detail::checkElementLimit(n_faces, limits, name, "faces");
 
   Geometry geometry;
+  // Both counts are backed by the bytes that follow (checked above).
+  geometry.points.reserve(static_cast<std::size_t>(n_vertices));
+  if (keyword.normal)
+    geometry.normals.reserve(static_cast<std::size_t>(n_vertices));
+  geometry.triangles.reserve(static_cast<std::size_t>(n_faces));
   const std::size_t needed = 3 + (keyword.normal ? 3 : 0);
   for (std::uint64_t i = 0; i < n_vertices; ++i) {
     if (!lines.next(tokens))
       fail(name, "truncated: expected " + std::to_string(n_vertices) + " vertices, found " +
                      std::to_string(i));
-    const std::string where = detail::atLine(lines.lineNumber());
+    auto where = [&lines] { return detail::atLine(lines.lineNumber()); };  // for messages only
     if (tokens.size() < needed)
-      fail(name, where + "vertex " + std::to_string(i) + " has " + std::to_string(tokens.size()) +
+      fail(name, where() + "vertex " + std::to_string(i) + " has " + std::to_string(tokens.size()) +
                      " numbers, expected at least " + std::to_string(needed));
     float v[6] = {};
     for (std::size_t k = 0; k < needed; ++k)
       if (!detail::parseFloat(tokens[k], v[k]))
         fail(name,
-             where + "vertex " + std::to_string(i) + ": bad number " + detail::quote(tokens[k]));
+             where() + "vertex " + std::to_string(i) + ": bad number " + detail::quote(tokens[k]));
     geometry.points.emplace_back(v[0], v[1], v[2]);
     if (keyword.normal)
       geometry.normals.emplace_back(v[3], v[4], v[5]);
@@ -126,7 +131,7 @@ readOff(const std::string& bytes, const std::string& name, const ReadLimits& lim
           rgb[c] = detail::colorChannel(value, true);
         else
           fail(name,
-               where + "vertex " + std::to_string(i) + ": bad colour " + detail::quote(token));
+               where() + "vertex " + std::to_string(i) + ": bad colour " + detail::quote(token));
       }
       geometry.colors.push_back(rgb);
     }
@@ -137,21 +142,21 @@ readOff(const std::string& bytes, const std::string& name, const ReadLimits& lim
     if (!lines.next(tokens))
       fail(name,
            "truncated: expected " + std::to_string(n_faces) + " faces, found " + std::to_string(f));
-    const std::string where = detail::atLine(lines.lineNumber());
+    auto where = [&lines] { return detail::atLine(lines.lineNumber()); };  // for messages only
     std::int64_t n = 0;
     if (!detail::parseInt64(tokens[0], n) || n < 0 ||
         static_cast<std::uint64_t>(n) > detail::kMaxPolygonCorners)
-      fail(name,
-           where + "face " + std::to_string(f) + ": bad corner count " + detail::quote(tokens[0]));
+      fail(name, where() + "face " + std::to_string(f) + ": bad corner count " +
+                     detail::quote(tokens[0]));
     if (tokens.size() < static_cast<std::size_t>(n) + 1)
-      fail(name, where + "face " + std::to_string(f) + " lists " + std::to_string(n) +
+      fail(name, where() + "face " + std::to_string(f) + " lists " + std::to_string(n) +
                      " corners but has only " + std::to_string(tokens.size() - 1));
     corners.clear();
     for (std::int64_t k = 0; k < n; ++k) {
       std::int64_t index = 0;
       if (!detail::parseInt64(tokens[1 + k], index))
         fail(name,
-             where + "face " + std::to_string(f) + ": bad index " + detail::quote(tokens[1 + k]));
+             where() + "face " + std::to_string(f) + ": bad index " + detail::quote(tokens[1 + k]));
       detail::checkFaceIndex(index, geometry.points.size(), static_cast<std::size_t>(f), name);
       corners.push_back(static_cast<int>(index));
     }

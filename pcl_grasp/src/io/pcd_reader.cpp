@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <limits>
+#include <memory>
 
 namespace pcl_grasp
 {
@@ -276,6 +277,29 @@ appendPoint(Geometry& geometry, const FieldRoles& roles, ValueOf value_of, Color
     geometry.colors.push_back(unpackColor(color_of(roles.rgb)));
 }
 
+/** Reserves room for n points; callers pass a count already checked against the data bytes. */
+void
+reservePoints(Geometry& geometry, const FieldRoles& roles, std::size_t n)
+{
+  geometry.points.reserve(n);
+  if (roles.normal[0] >= 0)
+    geometry.normals.reserve(n);
+  if (roles.rgb >= 0)
+    geometry.colors.reserve(n);
+}
+
+/** True when x, y and z are 4-byte floats and nothing else is wanted: a plain copy suffices. */
+bool
+isPlainXyz(const PcdHeader& header, const FieldRoles& roles)
+{
+  if (roles.normal[0] >= 0 || roles.rgb >= 0)
+    return false;
+  for (const int k : roles.xyz)
+    if (header.fields[k].type != 'F' || header.fields[k].size != 4)
+      return false;
+  return true;
+}
+
 [[noreturn]] void
 failDeclared(const std::string& name, std::uint64_t points, std::size_t available)
 {
@@ -296,6 +320,7 @@ readAscii(const std::string& bytes, const PcdHeader& header, const FieldRoles& r
     failDeclared(name, header.points, available);
   detail::checkElementLimit(header.points, limits, name, "points");
 
+  reservePoints(geometry, roles, static_cast<std::size_t>(header.points));
   detail::TokenReader reader(std::string_view(bytes).substr(header.data_offset), name,
                              header.data_line);
   std::vector<double> first_values(header.fields.size());
@@ -344,8 +369,27 @@ readBinary(const std::string& bytes, const PcdHeader& header, const FieldRoles& 
     failDeclared(name, header.points, available);
   detail::checkElementLimit(header.points, limits, name, "points");
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data()) + header.data_offset;
-  for (std::uint64_t i = 0; i < header.points; ++i) {
-    const unsigned char* record = data + i * header.record_bytes;
+  const std::size_t n = static_cast<std::size_t>(header.points);
+  const std::size_t stride = header.record_bytes;
+  if (isPlainXyz(header, roles)) {
+    const std::size_t ox = header.fields[roles.xyz[0]].offset;
+    const std::size_t oy = header.fields[roles.xyz[1]].offset;
+    const std::size_t oz = header.fields[roles.xyz[2]].offset;
+    geometry.points.resize(n);
+    Eigen::Vector3f* out = geometry.points.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      const unsigned char* record = data + i * stride;
+      float xyz[3];
+      std::memcpy(&xyz[0], record + ox, sizeof(float));
+      std::memcpy(&xyz[1], record + oy, sizeof(float));
+      std::memcpy(&xyz[2], record + oz, sizeof(float));
+      out[i] = Eigen::Vector3f(xyz[0], xyz[1], xyz[2]);
+    }
+    return;
+  }
+  reservePoints(geometry, roles, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const unsigned char* record = data + i * stride;
     appendPoint(
         geometry, roles,
         [&](int k) { return loadValue(record + header.fields[k].offset, header.fields[k]); },
@@ -386,16 +430,29 @@ readCompressed(const std::string& bytes, const PcdHeader& header, const FieldRol
   if (expected > static_cast<std::uint64_t>(compressed) * detail::kMaxLzfExpansion)
     failDeclared(name, header.points, available);
   detail::checkElementLimit(header.points, limits, name, "points");
-  std::vector<unsigned char> raw(static_cast<std::size_t>(expected));
-  if (expected > 0 &&
-      detail::lzfDecompress(data + 8, compressed, raw.data(), raw.size()) != raw.size())
+  // Not value-initialised: the decompressor writes every byte or the file is rejected.
+  const std::size_t raw_size = static_cast<std::size_t>(expected);
+  std::unique_ptr<unsigned char[]> raw(new unsigned char[raw_size > 0 ? raw_size : 1]);
+  if (expected > 0 && detail::lzfDecompress(data + 8, compressed, raw.get(), raw_size) != raw_size)
     fail(name, "corrupt binary_compressed PCD data (LZF decompression failed)");
   // The decompressed data holds each field for all points in turn.
   const std::size_t n = static_cast<std::size_t>(header.points);
   auto address = [&](int k, std::size_t i) {
     const PcdField& f = header.fields[k];
-    return raw.data() + n * f.offset + i * f.size * f.count;
+    return raw.get() + n * f.offset + i * f.size * f.count;
   };
+  if (isPlainXyz(header, roles)) {
+    geometry.points.resize(n);
+    Eigen::Vector3f* out = geometry.points.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      float xyz[3];
+      for (int k = 0; k < 3; ++k)
+        std::memcpy(&xyz[k], address(roles.xyz[k], i), sizeof(float));
+      out[i] = Eigen::Vector3f(xyz[0], xyz[1], xyz[2]);
+    }
+    return;
+  }
+  reservePoints(geometry, roles, n);
   for (std::size_t i = 0; i < n; ++i)
     appendPoint(
         geometry, roles, [&](int k) { return loadValue(address(k, i), header.fields[k]); },

@@ -454,9 +454,17 @@ readPly(const std::string& bytes, const std::string& name, const ReadLimits& lim
       if (has_colors)
         geometry.colors.reserve(element.count);
     }
-    if (is_face)
+    if (is_face) {
       detail::checkElementLimit(element.count, limits, name, "faces");
+      geometry.triangles.reserve(element.count);  // at least one triangle per face, as a rule
+    }
 
+    // Per property, not per record: whether it may be the face's index list (name compares).
+    std::vector<char> index_list_name(element.properties.size(), 0);
+    for (std::size_t k = 0; k < element.properties.size(); ++k) {
+      const std::string& property_name = element.properties[k].name;
+      index_list_name[k] = property_name == "vertex_indices" || property_name == "vertex_index";
+    }
     for (std::uint64_t i = 0; i < element.count; ++i) {
       double values[10] = {};
       bool index_list_seen = false;
@@ -476,8 +484,7 @@ readPly(const std::string& bytes, const std::string& name, const ReadLimits& lim
         if (length < 0 || static_cast<std::uint64_t>(length) > detail::kMaxPolygonCorners)
           fail(name, "PLY " + element.name + " " + std::to_string(i) + " has a list '" + p.name +
                          "' of " + std::to_string(length) + " entries");
-        const bool is_index_list =
-            is_face && !index_list_seen && (p.name == "vertex_indices" || p.name == "vertex_index");
+        const bool is_index_list = is_face && !index_list_seen && index_list_name[k];
         if (!is_index_list) {
           if (!data.skip(p.type, static_cast<std::uint64_t>(length)))
             failTruncated(name, element, i);

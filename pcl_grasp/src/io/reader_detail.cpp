@@ -299,6 +299,12 @@ finalizeGeometry(Geometry& geometry, const std::string& name)
   if (geometry.colors.size() != n)
     geometry.colors.clear();
 
+  // The common case, every point finite, needs no index map (a large allocation per file).
+  std::size_t first_bad = 0;
+  while (first_bad < n && geometry.points[first_bad].allFinite())
+    ++first_bad;
+  if (first_bad == n)
+    return;
   std::vector<int> new_index(n, -1);
   int kept = 0;
   for (std::size_t i = 0; i < n; ++i)
@@ -308,8 +314,6 @@ finalizeGeometry(Geometry& geometry, const std::string& name)
   if (kept == 0)
     fail(name,
          "no finite points (all " + std::to_string(n) + " have a NaN or infinite coordinate)");
-  if (static_cast<std::size_t>(kept) == n)
-    return;
 
   for (std::size_t i = 0; i < n; ++i) {
     const int j = new_index[i];
@@ -338,23 +342,6 @@ finalizeGeometry(Geometry& geometry, const std::string& name)
     geometry.triangles[out++] = mapped;
   }
   geometry.triangles.resize(out);
-}
-
-float
-toFloat(double value)
-{
-  if (value > std::numeric_limits<float>::max())
-    return std::numeric_limits<float>::infinity();
-  if (value < std::numeric_limits<float>::lowest())
-    return -std::numeric_limits<float>::infinity();
-  return static_cast<float>(value);
-}
-
-std::uint64_t
-maxCollected(const ReadLimits& limits)
-{
-  return std::min<std::uint64_t>(limits.max_elements,
-                                 static_cast<std::uint64_t>(std::numeric_limits<int>::max()));
 }
 
 std::uint8_t

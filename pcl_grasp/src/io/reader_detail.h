@@ -7,7 +7,9 @@
 #include <pcl_grasp/io/geometry.h>
 
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -105,12 +107,25 @@ void addPolygon(const std::vector<int>& corners, Geometry& geometry);
 void finalizeGeometry(Geometry& geometry, const std::string& name);
 
 /** A file value as a float; values beyond float's range become infinities (dropped later as
- * non-finite) instead of undefined behaviour. */
-float toFloat(double value);
+ * non-finite) instead of undefined behaviour. Inline: it runs once per coordinate. */
+inline float
+toFloat(double value)
+{
+  if (value > std::numeric_limits<float>::max())
+    return std::numeric_limits<float>::infinity();
+  if (value < std::numeric_limits<float>::lowest())
+    return -std::numeric_limits<float>::infinity();
+  return static_cast<float>(value);
+}
 
 /** The most vertices (or triangles) a reader may collect: the limit, and no more than 32-bit
  * indices can address. */
-std::uint64_t maxCollected(const ReadLimits& limits);
+inline std::uint64_t
+maxCollected(const ReadLimits& limits)
+{
+  return std::min<std::uint64_t>(limits.max_elements,
+                                 static_cast<std::uint64_t>(std::numeric_limits<int>::max()));
+}
 
 /** 8-bit colour channel from a file value: integers as they are, floats in [0, 1] scaled by 255;
  * clamped. */

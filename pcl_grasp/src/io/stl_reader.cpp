@@ -4,7 +4,7 @@
 
 #include <array>
 #include <cstring>
-#include <unordered_map>
+#include <vector>
 
 namespace pcl_grasp
 {
@@ -17,47 +17,95 @@ using detail::fail;
 constexpr std::size_t kBinaryHeaderBytes = 84;
 constexpr std::size_t kBinaryTriangleBytes = 50;
 
-/** Merges bitwise-identical corners into one vertex (STL stores every corner separately). */
+/** Merges bitwise-identical corners into one vertex (STL stores every corner separately).
+ *
+ * An open-addressing table (linear probing, at most 70 % full) of vertex indices, compared against
+ * the points already collected: one flat 4-byte-per-slot allocation instead of a node per vertex,
+ * which matters at millions of corners. */
 class VertexWelder
 {
 public:
-  VertexWelder(Geometry& geometry, const ReadLimits& limits, const std::string& name)
+  /** expected_vertices only sizes the first table; the caller bounds it by the file's bytes. */
+  VertexWelder(Geometry& geometry, const ReadLimits& limits, const std::string& name,
+               std::size_t expected_vertices = 0)
   : geometry_(geometry), limits_(limits), name_(name)
-  {}
+  {
+    std::size_t capacity = kMinCapacity;
+    while (!fits(expected_vertices, capacity))
+      capacity *= 2;
+    slots_.assign(capacity, -1);
+    mask_ = capacity - 1;
+  }
 
   int index(const Eigen::Vector3f& p)
+  {
+    const Key key = keyOf(p);
+    std::size_t slot = hash(key) & mask_;
+    for (;;) {
+      const int found = slots_[slot];
+      if (found < 0)
+        break;
+      if (keyOf(geometry_.points[found]) == key)
+        return found;
+      slot = (slot + 1) & mask_;
+    }
+    if (geometry_.points.size() >= detail::maxCollected(limits_))
+      detail::checkElementLimit(geometry_.points.size() + 1, limits_, name_, "vertices");
+    const int added = static_cast<int>(geometry_.points.size());
+    slots_[slot] = added;
+    geometry_.points.push_back(p);
+    if (!fits(geometry_.points.size() + 1, slots_.size()))
+      grow();
+    return added;
+  }
+
+private:
+  using Key = std::array<std::uint32_t, 3>;
+  static constexpr std::size_t kMinCapacity = 1024;
+
+  static bool fits(std::size_t entries, std::size_t capacity)
+  {
+    return entries * 10 <= capacity * 7;
+  }
+
+  static Key keyOf(const Eigen::Vector3f& p)
   {
     Key key;
     for (int k = 0; k < 3; ++k) {
       const float value = p[k] + 0.f;  // -0 and +0 weld
       std::memcpy(&key[k], &value, sizeof(float));
     }
-    const auto [it, inserted] = map_.emplace(key, static_cast<int>(geometry_.points.size()));
-    if (inserted) {
-      if (geometry_.points.size() >= detail::maxCollected(limits_))
-        detail::checkElementLimit(geometry_.points.size() + 1, limits_, name_, "vertices");
-      geometry_.points.push_back(p);
-    }
-    return it->second;
+    return key;
   }
 
-private:
-  using Key = std::array<std::uint32_t, 3>;
-  struct KeyHash
+  static std::size_t hash(const Key& k)
   {
-    std::size_t operator()(const Key& k) const
-    {
-      std::uint64_t h = 1469598103934665603ull;
-      for (const std::uint32_t v : k)
-        h = (h ^ v) * 1099511628211ull;
-      return static_cast<std::size_t>(h ^ (h >> 29));
+    const std::uint64_t xy = static_cast<std::uint64_t>(k[0]) | (std::uint64_t{k[1]} << 32);
+    std::uint64_t h = xy * 0x9e3779b97f4a7c15ull;
+    h ^= (static_cast<std::uint64_t>(k[2]) + 0x632be59bd9b4e019ull) * 0xc2b2ae3d27d4eb4full;
+    h ^= h >> 29;
+    h *= 0xbf58476d1ce4e5b9ull;
+    h ^= h >> 32;
+    return static_cast<std::size_t>(h);
+  }
+
+  void grow()
+  {
+    slots_.assign(slots_.size() * 2, -1);
+    mask_ = slots_.size() - 1;
+    for (std::size_t i = 0; i < geometry_.points.size(); ++i) {
+      std::size_t slot = hash(keyOf(geometry_.points[i])) & mask_;
+      while (slots_[slot] >= 0)
+        slot = (slot + 1) & mask_;
+      slots_[slot] = static_cast<int>(i);
     }
-  };
+  }
 
   Geometry& geometry_;
   const ReadLimits& limits_;
   const std::string& name_;
-  std::unordered_map<Key, int, KeyHash> map_;
+  std::vector<int> slots_;  // vertex index, or -1 for an empty slot
+  std::size_t mask_ = 0;
 };
 
 bool
@@ -102,17 +150,20 @@ readBinaryStl(const std::string& bytes, const std::string& name, const ReadLimit
                    std::to_string(available / kBinaryTriangleBytes) + " triangles)");
   detail::checkElementLimit(n, limits, name, "triangles");
   Geometry geometry;
-  VertexWelder welder(geometry, limits, name);
-  geometry.triangles.reserve(n);
+  // A closed mesh has about half as many vertices as triangles; n is backed by the file's bytes.
+  const std::size_t expected_vertices = static_cast<std::size_t>(n / 2 + n / 32 + 16);
+  geometry.points.reserve(expected_vertices);
+  VertexWelder welder(geometry, limits, name, expected_vertices);
+  geometry.triangles.resize(static_cast<std::size_t>(n));
+  Eigen::Vector3i* triangles = geometry.triangles.data();
   for (std::uint64_t t = 0; t < n; ++t) {
     const unsigned char* record = data + kBinaryHeaderBytes + t * kBinaryTriangleBytes;
-    Eigen::Vector3i triangle;
+    Eigen::Vector3i& triangle = triangles[t];
     for (int c = 0; c < 3; ++c) {
       const unsigned char* corner = record + 12 * (c + 1);  // after the facet normal
       triangle[c] = welder.index({loadLittleEndianFloat(corner), loadLittleEndianFloat(corner + 4),
                                   loadLittleEndianFloat(corner + 8)});
     }
-    geometry.triangles.push_back(triangle);
   }
   return geometry;
 }

@@ -68,8 +68,19 @@ loadObject(const std::string& path, const LoadOptions& options, LoadReport* repo
   info.was_mesh = geometry.isMesh();
 
   if (geometry.isMesh()) {
+    bool need_colors = false;
+    if constexpr (pcl::traits::has_color_v<PointT>)
+      need_colors = !geometry.colors.empty();
+    auto mesh = std::make_shared<TriangleMesh>();
+    if (need_colors) {
+      *mesh = toTriangleMesh(geometry);  // the colours are interpolated on geometry below
+    }
+    else {
+      mesh->vertices = std::move(geometry.points);
+      mesh->triangles = std::move(geometry.triangles);
+    }
     MeshSampler sampler;
-    sampler.setInputMesh(std::make_shared<const TriangleMesh>(toTriangleMesh(geometry)));
+    sampler.setInputMesh(std::move(mesh));
     sampler.setParameters({options.mesh_points, options.seed});
     try {
       sampler.sample(*cloud);
@@ -78,7 +89,7 @@ loadObject(const std::string& path, const LoadOptions& options, LoadReport* repo
       throw InputError(path + ": " + e.what());  // e.g. a mesh whose triangles all have zero area
     }
     if constexpr (pcl::traits::has_color_v<PointT>) {
-      if (!geometry.colors.empty()) {
+      if (need_colors) {
         const auto& triangles = sampler.getTriangleIndices();
         for (std::size_t i = 0; i < cloud->size(); ++i)
           detail::setColor((*cloud)[i], detail::interpolateColor(geometry, triangles[i],
@@ -88,10 +99,11 @@ loadObject(const std::string& path, const LoadOptions& options, LoadReport* repo
     info.has_normals = pcl::traits::has_normal_v<PointT>;
   }
   else {
-    cloud->reserve(geometry.points.size());
+    // Sized once and filled in place: no per-point growth checks or reallocation.
+    cloud->resize(geometry.points.size());
     const bool file_normals = !geometry.normals.empty();
     for (std::size_t i = 0; i < geometry.points.size(); ++i) {
-      PointT point;
+      PointT& point = (*cloud)[i];
       point.getVector3fMap() = geometry.points[i];
       if constexpr (pcl::traits::has_normal_v<PointT>) {
         // Unknown normals are NaN, PCL's convention, so that a later stage estimates them.
@@ -107,7 +119,6 @@ loadObject(const std::string& path, const LoadOptions& options, LoadReport* repo
         if (!geometry.colors.empty())
           detail::setColor(point, geometry.colors[i].cast<float>());
       }
-      cloud->push_back(point);
     }
     info.has_normals = pcl::traits::has_normal_v<PointT> && file_normals;
   }
