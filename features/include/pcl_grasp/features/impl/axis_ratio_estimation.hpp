@@ -1,0 +1,240 @@
+#pragma once
+
+#include <pcl_grasp/errors.h>
+#include <pcl_grasp/features/axis_ratio_estimation.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <utility>
+
+namespace pcl_grasp
+{
+template <typename PointInT>
+void
+AxisRatioEstimation<PointInT>::setParameters(const Parameters& parameters)
+{
+  const double trim = parameters.extent_trim_fraction;
+  if (!(trim >= 0.0 && trim < 0.25)) {
+    std::ostringstream message;
+    message << this->getClassName() << ": parameter extent_trim_fraction must be in [0, 0.25), got "
+            << trim;
+    throw ParameterError(message.str());
+  }
+  parameters_ = parameters;
+}
+
+template <typename PointInT>
+Eigen::Matrix3d
+AxisRatioEstimation<PointInT>::candidateAxes(const std::vector<Eigen::Vector3d>& points) const
+{
+  if (!parameters_.use_principal_axes)
+    return Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p - centroid_;
+    covariance += d * d.transpose();
+  }
+  covariance /= static_cast<double>(points.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  return solver.eigenvectors();
+}
+
+template <typename PointInT>
+double
+AxisRatioEstimation<PointInT>::robustExtent(std::vector<double>& values) const
+{
+  // Linearly interpolated quantile (type 7, as numpy's default) at fraction f.
+  const auto quantile = [&values](double f) {
+    const double position = f * static_cast<double>(values.size() - 1);
+    const auto k = static_cast<std::size_t>(std::floor(position));
+    std::nth_element(values.begin(), values.begin() + k, values.end());
+    const double below = values[k];
+    if (k + 1 >= values.size())
+      return below;
+    const double above = *std::min_element(values.begin() + k + 1, values.end());
+    return below + (position - static_cast<double>(k)) * (above - below);
+  };
+  const double trim = parameters_.extent_trim_fraction;
+  const double low = quantile(trim);
+  const double high = quantile(1.0 - trim);
+  return std::max(0.0, high - low);
+}
+
+template <typename PointInT>
+double
+AxisRatioEstimation<PointInT>::robustExtent(const std::vector<Eigen::Vector3d>& points,
+                                            const Eigen::Vector3d& axis,
+                                            std::vector<double>& scratch) const
+{
+  scratch.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    scratch[i] = axis.dot(points[i] - centroid_);
+  return robustExtent(scratch);
+}
+
+template <typename PointInT>
+void
+AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& points,
+                                          Eigen::Matrix3d& axes) const
+{
+  const std::size_t n = points.size();
+  constexpr double kDegree = M_PI / 180.0;
+  // Total angle the pattern search below can reach: 2 + 1 + ... + 1/8 degrees.
+  constexpr double kReach = 4.0 * kDegree;
+  const double trim = parameters_.extent_trim_fraction;
+  const double position_low = trim * static_cast<double>(n - 1);
+  const double position_high = (1.0 - trim) * static_cast<double>(n - 1);
+  const auto rank_low = static_cast<std::size_t>(std::floor(position_low));
+  const auto rank_high = static_cast<std::size_t>(std::floor(position_high));
+
+  // Turning by at most kReach moves a point's coordinate w = a cos + b sin by at most `bound`, so
+  // only points within 2 bound of a tail's quantile at angle 0 can be in that tail at any angle
+  // searched: the quantiles of the tails alone are those of all points, at a fraction of the cost.
+  struct Tails
+  {
+    std::vector<std::size_t> low, high;
+  };
+  std::vector<double> values(n);
+  const auto tailsOf = [&](const std::vector<double>& a, const std::vector<double>& b) {
+    double bound = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      bound = std::max(bound, std::abs(a[i]) * (1.0 - std::cos(kReach)) +
+                                  std::abs(b[i]) * std::sin(kReach));
+    values = a;
+    std::nth_element(values.begin(), values.begin() + (rank_low + 1), values.end());
+    const double low_limit = values[rank_low + 1] + 2.0 * bound;
+    std::nth_element(values.begin(), values.begin() + rank_high, values.end());
+    const double high_limit = values[rank_high] - 2.0 * bound;
+    Tails tails;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (a[i] <= low_limit)
+        tails.low.push_back(i);
+      if (a[i] >= high_limit)
+        tails.high.push_back(i);
+    }
+    return tails;
+  };
+  // The rank-th and next order statistics of the tail, interpolated at the position's fraction.
+  const auto quantile = [&values](std::size_t rank, double position) {
+    std::nth_element(values.begin(), values.begin() + rank, values.end());
+    const double below = values[rank];
+    if (rank + 1 >= values.size())
+      return below;
+    const double above = *std::min_element(values.begin() + rank + 1, values.end());
+    return below + (position - std::floor(position)) * (above - below);
+  };
+  const auto extentAt = [&](const std::vector<double>& a, const std::vector<double>& b,
+                            const Tails& tails, double c, double s) {
+    values.clear();
+    for (const auto i : tails.low)
+      values.push_back(c * a[i] + s * b[i]);
+    const double low = quantile(rank_low, position_low);
+    values.clear();
+    for (const auto i : tails.high)
+      values.push_back(c * a[i] + s * b[i]);
+    const double high = quantile(rank_high - (n - tails.high.size()), position_high);
+    return std::max(0.0, high - low);
+  };
+
+  std::vector<double> along_u(n), along_v(n);
+  for (const auto& [u, v] : {std::pair<int, int>{0, 1}, {0, 2}, {1, 2}}) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d d = points[i] - centroid_;
+      along_u[i] = axes.col(u).dot(d);
+      along_v[i] = axes.col(v).dot(d);
+    }
+    const Tails tails_u = tailsOf(along_u, along_v);
+    const Tails tails_v = tailsOf(along_v, along_u);
+    const auto area = [&](double angle) {
+      const double c = std::cos(angle), s = std::sin(angle);
+      return extentAt(along_u, along_v, tails_u, c, s) * extentAt(along_v, along_u, tails_v, c, -s);
+    };
+    double angle = 0.0;
+    double best = area(angle);
+    for (double step = 2.0 * kDegree; step > 0.1 * kDegree; step *= 0.5) {
+      for (const double candidate : {angle - step, angle + step}) {
+        const double value = area(candidate);
+        // A relative margin, so that rounding differences (another point order) never decide.
+        if (value < best * (1.0 - 1e-9)) {
+          best = value;
+          angle = candidate;
+          break;
+        }
+      }
+    }
+    const double c = std::cos(angle), s = std::sin(angle);
+    const Eigen::Vector3d turned_u = c * axes.col(u) + s * axes.col(v);
+    const Eigen::Vector3d turned_v = c * axes.col(v) - s * axes.col(u);
+    axes.col(u) = turned_u;
+    axes.col(v) = turned_v;
+  }
+}
+
+template <typename PointInT>
+void
+AxisRatioEstimation<PointInT>::computeFeature(PointCloudOut& output)
+{
+  const std::vector<Eigen::Vector3d> points = this->finitePoints(kMinPoints);
+
+  double spread = 0.0;
+  for (const auto& p : points)
+    spread = std::max(spread, (p - points.front()).cwiseAbs().maxCoeff());
+  if (!(spread > 0.0))
+    throw InputError(this->getClassName() + ": degenerate: all points identical");
+
+  centroid_ = Eigen::Vector3d::Zero();
+  for (const auto& p : points)
+    centroid_ += p;
+  centroid_ /= static_cast<double>(points.size());
+
+  Eigen::Matrix3d candidates = candidateAxes(points);
+  if (parameters_.use_principal_axes && parameters_.refine_axes)
+    refineAxes(points, candidates);
+  std::vector<double> scratch;
+  std::array<double, 3> lengths{};
+  for (int i = 0; i < 3; ++i)
+    lengths[i] = robustExtent(points, candidates.col(i), scratch);
+
+  std::array<int, 3> order{0, 1, 2};
+  std::stable_sort(order.begin(), order.end(),
+                   [&lengths](int a, int b) { return lengths[a] > lengths[b]; });
+  for (int i = 0; i < 3; ++i) {
+    axis_lengths_[i] = lengths[order[i]];
+    axes_.col(i) = candidates.col(order[i]);
+  }
+  // Eigenvector signs are arbitrary: make each axis's largest component positive, then the minor
+  // axis the cross product so that the frame is right-handed (its sign changes no extent).
+  for (int i = 0; i < 2; ++i) {
+    Eigen::Index largest = 0;
+    axes_.col(i).cwiseAbs().maxCoeff(&largest);
+    if (axes_(largest, i) < 0.0)
+      axes_.col(i) = -axes_.col(i);
+  }
+  axes_.col(2) = axes_.col(0).cross(axes_.col(1)).normalized();
+
+  const double major = axis_lengths_[0];
+  if (!(major > 0.0))
+    throw InputError(this->getClassName() +
+                     ": degenerate: all points but the trimmed ends identical (axis length 0)");
+  // Relative tolerance well above float rounding of coordinates (about 1e-7 of the extent) so that
+  // points on a line or plane stored as float still count as such.
+  const double tolerance = 1e-5 * major;
+  if (axis_lengths_[1] <= tolerance)
+    throw InputError(this->getClassName() + ": degenerate: all points on a line");
+  if (axis_lengths_[2] <= tolerance)
+    axis_lengths_[2] = 0.0;
+
+  this->makeSinglePoint(output);
+  const auto clamp01 = [](double v) { return static_cast<float>(std::clamp(v, 0.0, 1.0)); };
+  output[0].histogram[0] = clamp01(axis_lengths_[2] / axis_lengths_[0]);
+  output[0].histogram[1] = clamp01(axis_lengths_[1] / axis_lengths_[0]);
+  output[0].histogram[2] = clamp01(axis_lengths_[2] / axis_lengths_[1]);
+}
+
+}  // namespace pcl_grasp

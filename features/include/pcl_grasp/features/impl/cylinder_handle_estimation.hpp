@@ -1,0 +1,455 @@
+#pragma once
+
+#include <pcl_grasp/errors.h>
+#include <pcl_grasp/features/cylinder_handle_estimation.h>
+
+#include <pcl/surface/convex_hull.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+namespace pcl_grasp
+{
+namespace cylinder_handle_detail
+{
+inline double
+cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+/** Counter-clockwise convex hull (Andrew's monotone chain), collinear points dropped. PCL's 2D
+ * ConvexHull is not used: it picks its projection plane from rand()-chosen points and can loop
+ * forever on collinear input. */
+inline std::vector<Eigen::Vector2d>
+convexHull2D(std::vector<Eigen::Vector2d> points)
+{
+  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  if (points.size() < 3)
+    return points;
+  std::vector<Eigen::Vector2d> hull(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0)
+      --k;
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0)
+      --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+inline double
+signedArea(const std::vector<Eigen::Vector2d>& polygon)
+{
+  double area = 0.0;
+  for (std::size_t i = 0, n = polygon.size(); i < n; ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % n];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5 * area;
+}
+
+inline Eigen::Vector2d
+areaCentroid(const std::vector<Eigen::Vector2d>& polygon)
+{
+  // Relative to the first vertex, for precision far from the origin.
+  const Eigen::Vector2d origin = polygon.front();
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double area2 = 0.0;
+  for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
+    const Eigen::Vector2d a = polygon[i] - origin;
+    const Eigen::Vector2d b = polygon[i + 1] - origin;
+    const double w = a.x() * b.y() - b.x() * a.y();
+    sum += w * (a + b) / 3.0;
+    area2 += w;
+  }
+  return origin + sum / area2;
+}
+
+/** The convex polygon with the vertices dropped that lie within tolerance of the chord that
+ * replaces them: a sampled round object's top view has thousands of vertices on its circle, which
+ * would make every intersection in the symmetry search quadratic in them. */
+inline std::vector<Eigen::Vector2d>
+simplifyConvex(const std::vector<Eigen::Vector2d>& polygon, double tolerance)
+{
+  const std::size_t n = polygon.size();
+  if (n <= 3)
+    return polygon;
+  const auto distance_to_segment = [](const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                      const Eigen::Vector2d& b) {
+    const Eigen::Vector2d ab = b - a;
+    const double length2 = ab.squaredNorm();
+    const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+    return (p - (a + t * ab)).norm();
+  };
+  std::vector<Eigen::Vector2d> kept{polygon[0]};
+  std::size_t last = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const Eigen::Vector2d& next = polygon[(i + 1) % n];
+    for (std::size_t j = last + 1; j <= i; ++j) {
+      if (distance_to_segment(polygon[j], polygon[last], next) > tolerance) {
+        kept.push_back(polygon[i]);
+        last = i;
+        break;
+      }
+    }
+  }
+  return kept.size() >= 3 ? kept : polygon;
+}
+
+/** Intersection of two counter-clockwise convex polygons (Sutherland-Hodgman). */
+inline std::vector<Eigen::Vector2d>
+intersectConvex(const std::vector<Eigen::Vector2d>& subject,
+                const std::vector<Eigen::Vector2d>& clip)
+{
+  std::vector<Eigen::Vector2d> output = subject;
+  std::vector<Eigen::Vector2d> input;
+  for (std::size_t e = 0, m = clip.size(); e < m && !output.empty(); ++e) {
+    const Eigen::Vector2d& a = clip[e];
+    const Eigen::Vector2d& b = clip[(e + 1) % m];
+    input.swap(output);
+    output.clear();
+    for (std::size_t i = 0, n = input.size(); i < n; ++i) {
+      const Eigen::Vector2d& p = input[i];
+      const Eigen::Vector2d& q = input[(i + 1) % n];
+      const double sp = cross(a, b, p);
+      const double sq = cross(a, b, q);
+      if (sp >= 0.0)
+        output.push_back(p);
+      if ((sp >= 0.0) != (sq >= 0.0))
+        output.push_back(p + (q - p) * (sp / (sp - sq)));
+    }
+  }
+  return output;
+}
+
+/** Minimises f on [a, b] by golden-section search. */
+template <typename Function>
+double
+goldenSection(const Function& f, double a, double b, int iterations = 40)
+{
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = b - ratio * (b - a);
+  double d = a + ratio * (b - a);
+  double fc = f(c);
+  double fd = f(d);
+  for (int i = 0; i < iterations; ++i) {
+    if (fc < fd) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - ratio * (b - a);
+      fc = f(c);
+    }
+    else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + ratio * (b - a);
+      fd = f(d);
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+}  // namespace cylinder_handle_detail
+
+template <typename PointInT>
+void
+CylinderHandleEstimation<PointInT>::setParameters(const Parameters& parameters)
+{
+  const auto fail = [this](const char* field, const std::string& range, double value) {
+    std::ostringstream message;
+    message << this->getClassName() << ": parameter " << field << " must be " << range << ", got "
+            << value;
+    throw ParameterError(message.str());
+  };
+  if (parameters.rotation_steps < 4 || parameters.rotation_steps > 100000)
+    fail("rotation_steps", "in [4, 100000]", parameters.rotation_steps);
+  if (!(parameters.shell_width_fraction >= 0.0 && parameters.shell_width_fraction <= 10.0))
+    fail("shell_width_fraction", "in [0, 10]", parameters.shell_width_fraction);
+  if (!(parameters.c > 0.0 && std::isfinite(parameters.c)))
+    fail("c", "finite and > 0", parameters.c);
+  if (parameters.refit_iterations < 0 || parameters.refit_iterations > 100)
+    fail("refit_iterations", "in [0, 100]", parameters.refit_iterations);
+  parameters_ = parameters;
+}
+
+template <typename PointInT>
+std::vector<Eigen::Vector3d>
+CylinderHandleEstimation<PointInT>::hullVertices(const std::vector<Eigen::Vector3d>& points) const
+{
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points)
+    mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const auto& p : points)
+    covariance += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  const Eigen::Vector3d eigenvalues = solver.eigenvalues();
+  // Coplanar or thinner: qhull would only fail (loudly), so use the points themselves.
+  if (points.size() < 4 || !(eigenvalues(0) > 1e-10 * eigenvalues(2)))
+    return points;
+
+  // Centred, so that float coordinates keep their precision far from the origin.
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  cloud->reserve(points.size());
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p - mean;
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(d.x()), static_cast<float>(d.y()),
+                                   static_cast<float>(d.z())));
+  }
+  pcl::ConvexHull<pcl::PointXYZ> hull;
+  hull.setDimension(3);
+  hull.setInputCloud(cloud);
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  hull.reconstruct(vertices);
+  if (vertices.size() < 4)
+    return points;
+  std::vector<Eigen::Vector3d> result;
+  result.reserve(vertices.size());
+  for (const auto& v : vertices)
+    result.push_back(mean + v.getVector3fMap().template cast<double>());
+  return result;
+}
+
+template <typename PointInT>
+std::vector<Eigen::Vector2d>
+CylinderHandleEstimation<PointInT>::topViewPolygon(const std::vector<Eigen::Vector3d>& vertices) const
+{
+  std::vector<Eigen::Vector2d> projected;
+  projected.reserve(vertices.size());
+  for (const auto& v : vertices)
+    projected.push_back(v.head<2>());
+  std::vector<Eigen::Vector2d> polygon = cylinder_handle_detail::convexHull2D(projected);
+  double extent = 0.0;
+  for (const auto& p : polygon)
+    extent = std::max(extent, (p - polygon.front()).norm());
+  if (polygon.size() < 3 ||
+      !(cylinder_handle_detail::signedArea(polygon) > 1e-8 * extent * extent))
+    throw InputError(this->getClassName() +
+                     ": the top view of the points has no area (all points identical, or on one "
+                     "vertical line or plane)");
+  return polygon;
+}
+
+template <typename PointInT>
+double
+CylinderHandleEstimation<PointInT>::mirrorLineAngle(const std::vector<Eigen::Vector2d>& polygon,
+                                                   const Eigen::Vector2d& centroid,
+                                                   double& asymmetry) const
+{
+  const double area = cylinder_handle_detail::signedArea(polygon);
+  std::vector<Eigen::Vector2d> mirrored(polygon.size());
+  const auto asymmetry_at = [&](double angle) {
+    const Eigen::Vector2d u(std::cos(angle), std::sin(angle));
+    // Mirroring reverses the winding; fill backwards to keep it counter-clockwise.
+    for (std::size_t i = 0, n = polygon.size(); i < n; ++i) {
+      const Eigen::Vector2d d = polygon[i] - centroid;
+      mirrored[n - 1 - i] = centroid + 2.0 * d.dot(u) * u - d;
+    }
+    const double common = cylinder_handle_detail::signedArea(
+        cylinder_handle_detail::intersectConvex(polygon, mirrored));
+    return std::clamp(1.0 - common / area, 0.0, 1.0);
+  };
+
+  const int steps = parameters_.rotation_steps;
+  const double step = M_PI / steps;
+  std::vector<double> values(steps);
+  for (int i = 0; i < steps; ++i)
+    values[i] = asymmetry_at(i * step);
+  const double best_value = *std::min_element(values.begin(), values.end());
+
+  // Shapes with several mirror lines (a box, a cylinder) have several minima as good as the best;
+  // of those take the line across which the top view is widest, so that the choice does not flip
+  // with the sampling (a box gets the circle through its long sides).
+  const auto width_across = [&](double angle) {
+    const Eigen::Vector2d v(std::sin(angle), -std::cos(angle));
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for (const auto& p : polygon) {
+      low = std::min(low, p.dot(v));
+      high = std::max(high, p.dot(v));
+    }
+    return high - low;
+  };
+  int best = 0;
+  double best_width = -1.0;
+  for (int i = 0; i < steps; ++i) {
+    const double previous = values[(i + steps - 1) % steps];
+    const double next = values[(i + 1) % steps];
+    if (values[i] > previous || values[i] > next || values[i] > best_value + kTieTolerance)
+      continue;
+    const double width = width_across(i * step);
+    // Widths equal to 0.1% (a cylinder's every line) keep the most symmetric candidate.
+    if (width > best_width * (1.0 + 1e-3) ||
+        (width >= best_width * (1.0 - 1e-3) && values[i] < values[best])) {
+      best_width = std::max(width, best_width);
+      best = i;
+    }
+  }
+  double best_angle =
+      cylinder_handle_detail::goldenSection(asymmetry_at, (best - 1) * step, (best + 1) * step, 30);
+  asymmetry = asymmetry_at(best_angle);
+  if (!(asymmetry <= values[best])) {
+    best_angle = best * step;
+    asymmetry = values[best];
+  }
+  best_angle = std::fmod(best_angle, M_PI);
+  return best_angle < 0.0 ? best_angle + M_PI : best_angle;
+}
+
+template <typename PointInT>
+double
+CylinderHandleEstimation<PointInT>::fitCentreY(const std::vector<Eigen::Vector2d>& points,
+                                               double radius, double y_min, double y_max)
+{
+  const auto rms = [&](double centre_y) {
+    double sum = 0.0;
+    for (const auto& p : points) {
+      const double e = std::hypot(p.x(), p.y() - centre_y) - radius;
+      sum += e * e;
+    }
+    return sum;
+  };
+  // A scan first: with the handle's points the error need not be unimodal over the whole range.
+  constexpr int kScanSteps = 64;
+  const double step = (y_max - y_min) / kScanSteps;
+  int best = 0;
+  double best_value = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= kScanSteps; ++i) {
+    const double value = rms(y_min + i * step);
+    if (value < best_value) {
+      best_value = value;
+      best = i;
+    }
+  }
+  const double centre = y_min + best * step;
+  const double refined = cylinder_handle_detail::goldenSection(rms, centre - step, centre + step);
+  return rms(refined) <= best_value ? refined : centre;
+}
+
+template <typename PointInT>
+void
+CylinderHandleEstimation<PointInT>::computeFeature(PointCloudOut& output)
+{
+  handle_indices_.clear();
+  std::vector<Eigen::Vector3d> points;
+  pcl::Indices point_indices;
+  points.reserve(this->indices_->size());
+  point_indices.reserve(this->indices_->size());
+  for (const auto index : *this->indices_) {
+    const PointInT& p = (*this->input_)[index];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
+      points.emplace_back(p.x, p.y, p.z);
+      point_indices.push_back(index);
+    }
+  }
+  if (points.size() < kMinPoints)
+    throw InputError(this->getClassName() + ": needs at least " + std::to_string(kMinPoints) +
+                     " finite points, got " + std::to_string(points.size()));
+
+  // The top view of the 3D hull is the 2D hull of the top view; only the fit's points differ.
+  const std::vector<Eigen::Vector3d> hull_3d =
+      parameters_.fit_on_3d_hull ? hullVertices(points) : std::vector<Eigen::Vector3d>();
+  const std::vector<Eigen::Vector2d> outline =
+      topViewPolygon(parameters_.fit_on_3d_hull ? hull_3d : points);
+  std::vector<Eigen::Vector2d> vertices;
+  if (parameters_.fit_on_3d_hull) {
+    vertices.reserve(hull_3d.size());
+    for (const auto& p : hull_3d)
+      vertices.push_back(p.head<2>());
+  }
+  else {
+    vertices = outline;
+  }
+  double size = 0.0;
+  for (const auto& p : outline)
+    size = std::max(size, (p - outline.front()).norm());
+  // 1e-3 of the size: the area lost (under 0.3%, alike on both sides) is below the tie tolerance.
+  const std::vector<Eigen::Vector2d> polygon =
+      cylinder_handle_detail::simplifyConvex(outline, 1e-3 * size);
+  const Eigen::Vector2d centroid = cylinder_handle_detail::areaCentroid(polygon);
+  const double line_angle = mirrorLineAngle(polygon, centroid, asymmetry_);
+
+  // Top-view frame: the mirror line u is its Y axis, v = u turned by -90 degrees its X axis.
+  const Eigen::Vector2d u(std::cos(line_angle), std::sin(line_angle));
+  const Eigen::Vector2d v(u.y(), -u.x());
+  std::vector<Eigen::Vector2d> rotated;
+  rotated.reserve(vertices.size());
+  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
+  double y_min = x_min, y_max = -x_min;
+  for (const auto& p : vertices) {
+    const Eigen::Vector2d d = p - centroid;
+    rotated.emplace_back(d.dot(v), d.dot(u));
+    x_min = std::min(x_min, rotated.back().x());
+    x_max = std::max(x_max, rotated.back().x());
+    y_min = std::min(y_min, rotated.back().y());
+    y_max = std::max(y_max, rotated.back().y());
+  }
+  const double radius = 0.5 * (x_max - x_min);
+  const double axis_x = 0.5 * (x_max + x_min);
+  for (auto& p : rotated)
+    p.x() -= axis_x;
+  const double shell = parameters_.shell_width_fraction * radius;
+
+  double centre_y = fitCentreY(rotated, radius, y_min, y_max);
+  std::vector<Eigen::Vector2d> inliers;
+  for (int iteration = 0; iteration < parameters_.refit_iterations; ++iteration) {
+    inliers.clear();
+    for (const auto& p : rotated)
+      if (std::abs(std::hypot(p.x(), p.y() - centre_y) - radius) <= shell)
+        inliers.push_back(p);
+    if (inliers.size() < 3)
+      break;
+    const double refit = fitCentreY(inliers, radius, y_min, y_max);
+    if (refit == centre_y)
+      break;
+    centre_y = refit;
+  }
+
+  double z_min = std::numeric_limits<double>::infinity();
+  for (const auto& p : points)
+    z_min = std::min(z_min, p.z());
+  const Eigen::Vector2d axis_xy = centroid + axis_x * v + centre_y * u;
+  axis_point_ = Eigen::Vector3d(axis_xy.x(), axis_xy.y(), z_min);
+  axis_direction_ = Eigen::Vector3d::UnitZ();
+  radius_ = radius;
+
+  const double limit = radius + shell;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if ((points[i].head<2>() - axis_xy).norm() > limit) {
+      handle_indices_.push_back(point_indices[i]);
+      sum += points[i];
+    }
+  }
+  ratio_ = static_cast<double>(handle_indices_.size()) / static_cast<double>(points.size());
+  handle_centroid_ =
+      handle_indices_.empty() ? axis_point_ : Eigen::Vector3d(sum / handle_indices_.size());
+
+  // The rotation taking u onto +Y, in [0, pi).
+  double angle = std::fmod(0.5 * M_PI - line_angle + 2.0 * M_PI, M_PI);
+  symmetry_angle_ = angle >= M_PI ? 0.0 : angle;
+  const bool handle_towards_minus =
+      !handle_indices_.empty() && (handle_centroid_.head<2>() - axis_xy).dot(u) < 0.0;
+  symmetry_direction_ = Eigen::Vector3d(u.x(), u.y(), 0.0) * (handle_towards_minus ? -1.0 : 1.0);
+
+  this->makeSinglePoint(output);
+  output[0].histogram[0] = static_cast<float>(1.0 - std::exp(-parameters_.c * ratio_));
+}
+
+}  // namespace pcl_grasp

@@ -1,0 +1,357 @@
+#include <pcl_grasp/errors.h>
+#include <pcl_grasp/features/cylinder_handle_estimation.h>
+#include <pcl_grasp/filters/filter_stages.h>
+#include <pcl_grasp/filters/mesh_sampler.h>
+#include <pcl_grasp/filters/upright_alignment.h>
+#include <pcl_grasp/synthetic/household_objects.h>
+
+#include <pcl/point_types.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+using Histogram = pcl::PointCloud<pcl::Histogram<1>>;
+using Estimation = pcl_grasp::CylinderHandleEstimation<pcl::PointXYZ>;
+
+namespace
+{
+constexpr float kMugRadius = 0.04f;  // MugParameters default
+
+Cloud::Ptr
+sample(const pcl_grasp::TriangleMesh& mesh, std::size_t n = 5000, std::uint32_t seed = 1)
+{
+  pcl_grasp::MeshSampler sampler;
+  sampler.setInputMesh(std::make_shared<pcl_grasp::TriangleMesh>(mesh));
+  sampler.setParameters({n, seed});
+  auto cloud = std::make_shared<Cloud>();
+  sampler.sample(*cloud);
+  return cloud;
+}
+
+Cloud::Ptr
+sampleMug(float handle_angle_rad, std::size_t n = 5000)
+{
+  pcl_grasp::synthetic::MugParameters parameters;
+  parameters.handle_angle_rad = handle_angle_rad;
+  return sample(pcl_grasp::synthetic::makeMug(parameters), n);
+}
+
+float
+computeValue(Estimation& estimation, const Cloud::ConstPtr& cloud)
+{
+  estimation.setInputCloud(cloud);
+  Histogram output;
+  estimation.compute(output);
+  EXPECT_EQ(output.size(), 1u);
+  return output[0].histogram[0];
+}
+
+double
+horizontalDistance(const pcl::PointXYZ& p)
+{
+  return std::hypot(p.x, p.y);
+}
+
+double
+angleBetween(double a, double b, double period)
+{
+  const double d = std::fmod(std::abs(a - b), period);
+  return std::min(d, period - d);
+}
+
+}  // namespace
+
+TEST(CylinderHandleEstimation, MugHasValueNearOne)
+{
+  Estimation estimation;
+  EXPECT_GT(computeValue(estimation, sample(pcl_grasp::synthetic::makeObject("mug"))), 0.8f);
+}
+
+TEST(CylinderHandleEstimation, FitsTheMugBody)
+{
+  Estimation estimation;
+  computeValue(estimation, sampleMug(0.f));
+  EXPECT_NEAR(estimation.getRadius(), kMugRadius, 0.02 * kMugRadius);
+  EXPECT_NEAR(estimation.getAxisPoint().head<2>().norm(), 0.0, 0.03 * kMugRadius);
+  EXPECT_NEAR(estimation.getAxisPoint().z(), 0.0, 1e-6);
+  EXPECT_EQ(estimation.getAxisDirection(), Eigen::Vector3d::UnitZ());
+}
+
+TEST(CylinderHandleEstimation, HandleIndicesCoverTheHandle)
+{
+  const double shell = Estimation::Parameters{}.shell_width_fraction;
+  for (const float angle : {0.f, 0.7f, 2.5f, -2.f}) {
+    SCOPED_TRACE(angle);
+    const Cloud::Ptr mug = sampleMug(angle);
+    Estimation estimation;
+    EXPECT_GT(computeValue(estimation, mug), 0.8f);
+    const std::set<int> found(estimation.getHandleIndices().begin(),
+                              estimation.getHandleIndices().end());
+    for (const int index : found)
+      EXPECT_GT(horizontalDistance((*mug)[index]), kMugRadius);
+    // The true handle: beyond the shell of the true body plus a margin for the fit's error.
+    std::size_t handle = 0, handle_found = 0;
+    for (std::size_t i = 0; i < mug->size(); ++i) {
+      if (horizontalDistance((*mug)[i]) > kMugRadius * (1.0 + shell + 0.05)) {
+        ++handle;
+        handle_found += found.count(static_cast<int>(i));
+      }
+    }
+    ASSERT_GT(handle, 100u);
+    EXPECT_GE(handle_found, 0.8 * handle);
+    EXPECT_NEAR(estimation.getRatio(), static_cast<double>(found.size()) / mug->size(), 1e-12);
+  }
+}
+
+TEST(CylinderHandleEstimation, SymmetryAnglePutsTheHandleOnY)
+{
+  for (const float angle : {0.3f, 1.5708f, 2.f, -1.f}) {
+    SCOPED_TRACE(angle);
+    Estimation estimation;
+    computeValue(estimation, sampleMug(angle));
+    const double degree = M_PI / 180.0;
+    // Turning the input by the symmetry angle takes the handle direction onto the Y axis.
+    EXPECT_LT(angleBetween(angle + estimation.getSymmetryAngle(), 0.5 * M_PI, M_PI), 1.5 * degree);
+    EXPECT_GE(estimation.getSymmetryAngle(), 0.0);
+    EXPECT_LT(estimation.getSymmetryAngle(), M_PI);
+    const Eigen::Vector3d centroid = estimation.getHandleCentroid() - estimation.getAxisPoint();
+    EXPECT_LT(angleBetween(std::atan2(centroid.y(), centroid.x()), angle, 2 * M_PI), 1.5 * degree);
+    const Eigen::Vector3d direction = estimation.getSymmetryDirection();
+    EXPECT_LT(angleBetween(std::atan2(direction.y(), direction.x()), angle, 2 * M_PI), 1.5 * degree);
+    EXPECT_LT(estimation.getAsymmetry(), 0.02);
+  }
+}
+
+TEST(CylinderHandleEstimation, HandleLessVesselsHaveValueNearZero)
+{
+  for (const std::string kind : {"glass", "bottle", "can", "bowl", "cup", "plate"}) {
+    SCOPED_TRACE(kind);
+    const Cloud::Ptr cloud = sample(pcl_grasp::synthetic::makeObject(kind));
+    Estimation estimation;
+    EXPECT_LT(computeValue(estimation, cloud), 0.1f);
+    EXPECT_LE(estimation.getHandleIndices().size(), cloud->size() / 500);
+  }
+}
+
+TEST(CylinderHandleEstimation, BoxGetsTheCircleThroughItsLongSidesWhateverTheSampling)
+{
+  // Both mirror lines of a 6 x 10 cm box are perfect; the wider across (the 10 cm) must win.
+  const pcl_grasp::synthetic::BoxParameters box;
+  for (const std::uint32_t seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE(seed);
+    Estimation estimation;
+    computeValue(estimation, sample(pcl_grasp::synthetic::makeBox(box), 2000, seed));
+    EXPECT_NEAR(estimation.getRadius(), 0.5 * box.size_y, 0.01 * box.size_y);
+    EXPECT_LT(angleBetween(estimation.getSymmetryAngle(), 0.5 * M_PI, M_PI), M_PI / 180.0);
+  }
+}
+
+TEST(CylinderHandleEstimation, FitOn3dHullAgreesWithOutlineFit)
+{
+  Estimation::Parameters parameters;
+  parameters.fit_on_3d_hull = true;
+  for (const std::string kind : {"mug", "glass", "bowl"}) {
+    SCOPED_TRACE(kind);
+    const Cloud::Ptr cloud = sample(pcl_grasp::synthetic::makeObject(kind), 3000);
+    Estimation outline, hull;
+    hull.setParameters(parameters);
+    EXPECT_NEAR(computeValue(hull, cloud), computeValue(outline, cloud), 0.03);
+    EXPECT_NEAR(hull.getRadius(), outline.getRadius(), 0.01 * outline.getRadius());
+  }
+  // A flat disc has no 3D hull: the fit falls back to all points.
+  Cloud::Ptr disc = std::make_shared<Cloud>();
+  for (int i = 0; i < 360; ++i)
+    disc->push_back(pcl::PointXYZ(std::cos(i * M_PI / 180), std::sin(i * M_PI / 180), 0.f));
+  Estimation flat;
+  flat.setParameters(parameters);
+  EXPECT_LT(computeValue(flat, disc), 0.1f);
+  EXPECT_NEAR(flat.getRadius(), 1.0, 1e-3);
+}
+
+TEST(CylinderHandleEstimation, ScaleInvariant)
+{
+  const Cloud::Ptr mug = sampleMug(0.4f);
+  auto scaled = std::make_shared<Cloud>(*mug);
+  for (auto& p : *scaled)
+    p.getVector3fMap() *= 1000.f;
+  Estimation metres, millimetres;
+  EXPECT_NEAR(computeValue(metres, mug), computeValue(millimetres, scaled), 1e-3);
+  EXPECT_NEAR(millimetres.getRadius(), 1000.0 * metres.getRadius(), 1e-3 * millimetres.getRadius());
+  EXPECT_NEAR(metres.getSymmetryAngle(), millimetres.getSymmetryAngle(), 1e-3);
+}
+
+TEST(CylinderHandleEstimation, PointOrderInvariant)
+{
+  const Cloud::Ptr mug = sampleMug(1.f);
+  auto shuffled = std::make_shared<Cloud>(*mug);
+  std::mt19937 engine(3);
+  std::shuffle(shuffled->begin(), shuffled->end(), engine);
+  Estimation original, reordered;
+  EXPECT_NEAR(computeValue(original, mug), computeValue(reordered, shuffled), 1e-3);
+  EXPECT_NEAR(original.getRadius(), reordered.getRadius(), 1e-4 * original.getRadius());
+  const double count = static_cast<double>(original.getHandleIndices().size());
+  EXPECT_NEAR(reordered.getHandleIndices().size(), count, 0.01 * count);
+}
+
+TEST(CylinderHandleEstimation, NearlyInvariantToHalfDensity)
+{
+  const Cloud::Ptr mug = sampleMug(0.f, 20000);
+  Cloud half;
+  for (float leaf = 0.001f; leaf < 0.01f; leaf += 0.00025f) {
+    pcl_grasp::makeVoxelGridStage<pcl::PointXYZ>({leaf, 1})->apply(mug, half);
+    if (half.size() <= mug->size() / 2)
+      break;
+  }
+  ASSERT_GT(half.size(), mug->size() / 3);
+  Estimation full, halved;
+  EXPECT_NEAR(computeValue(full, mug), computeValue(halved, std::make_shared<Cloud>(half)), 0.05);
+  EXPECT_NEAR(full.getRatio(), halved.getRatio(), 0.2 * full.getRatio());
+  EXPECT_NEAR(full.getRadius(), halved.getRadius(), 0.02 * full.getRadius());
+}
+
+TEST(CylinderHandleEstimation, YawInvariantBehindUprightAlignment)
+{
+  const Cloud::Ptr mug = sampleMug(0.f);
+  std::vector<float> values;
+  for (const float yaw : {0.f, 1.f, 2.5f}) {
+    auto turned = std::make_shared<Cloud>(*mug);
+    const Eigen::Matrix3f rotation = Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()).matrix();
+    for (auto& p : *turned)
+      p.getVector3fMap() = rotation * p.getVector3fMap();
+    pcl_grasp::UprightAlignment<pcl::PointXYZ> align;
+    align.setParameters({Eigen::Vector3f::UnitZ(), true});
+    align.setInputCloud(turned);
+    auto aligned = std::make_shared<Cloud>();
+    align.filter(*aligned);
+    Estimation estimation;
+    values.push_back(computeValue(estimation, aligned));
+  }
+  EXPECT_NEAR(values[1], values[0], 0.01);
+  EXPECT_NEAR(values[2], values[0], 0.01);
+}
+
+TEST(CylinderHandleEstimation, IgnoresNanPoints)
+{
+  const Cloud::Ptr mug = sampleMug(0.f);
+  auto with_nan = std::make_shared<Cloud>();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (const auto& p : *mug) {
+    with_nan->push_back(p);
+    with_nan->push_back(pcl::PointXYZ(nan, p.y, p.z));
+  }
+  with_nan->is_dense = false;
+  Estimation clean, dirty;
+  const float expected = computeValue(clean, mug);
+  EXPECT_FLOAT_EQ(computeValue(dirty, with_nan), expected);
+  ASSERT_EQ(dirty.getHandleIndices().size(), clean.getHandleIndices().size());
+  for (std::size_t i = 0; i < clean.getHandleIndices().size(); ++i)
+    EXPECT_EQ(dirty.getHandleIndices()[i], 2 * clean.getHandleIndices()[i]);
+}
+
+TEST(CylinderHandleEstimation, RespectsIndices)
+{
+  const Cloud::Ptr mug = sampleMug(0.f);
+  // A far, wide stray blob in front of the mug that the indices leave out.
+  auto cloud = std::make_shared<Cloud>();
+  for (int i = 0; i < 500; ++i)
+    cloud->push_back(pcl::PointXYZ(1.f + 0.001f * (i % 20), 0.5f + 0.001f * (i / 20), 0.f));
+  auto indices = std::make_shared<pcl::Indices>();
+  for (const auto& p : *mug) {
+    indices->push_back(static_cast<int>(cloud->size()));
+    cloud->push_back(p);
+  }
+  Estimation alone, selected;
+  const float expected = computeValue(alone, mug);
+  selected.setIndices(indices);
+  EXPECT_FLOAT_EQ(computeValue(selected, cloud), expected);
+  ASSERT_EQ(selected.getHandleIndices().size(), alone.getHandleIndices().size());
+  for (std::size_t i = 0; i < alone.getHandleIndices().size(); ++i)
+    EXPECT_EQ(selected.getHandleIndices()[i], alone.getHandleIndices()[i] + 500);
+}
+
+TEST(CylinderHandleEstimation, FlatHorizontalDiscIsValidAndHandleLess)
+{
+  auto disc = std::make_shared<Cloud>();
+  std::mt19937 engine(5);
+  std::uniform_real_distribution<float> unit(-1.f, 1.f);
+  while (disc->size() < 2000) {
+    const float x = unit(engine), y = unit(engine);
+    if (x * x + y * y <= 1.f)
+      disc->push_back(pcl::PointXYZ(0.05f * x, 0.05f * y, 0.f));
+  }
+  Estimation estimation;
+  EXPECT_LT(computeValue(estimation, disc), 0.1f);
+  EXPECT_NEAR(estimation.getRadius(), 0.05, 0.002);
+}
+
+TEST(CylinderHandleEstimation, DegenerateInputIsInputError)
+{
+  const auto expect_input_error = [](const Cloud& points) {
+    Estimation estimation;
+    Histogram output;
+    estimation.setInputCloud(std::make_shared<Cloud>(points));
+    EXPECT_THROW(estimation.compute(output), pcl_grasp::InputError);
+  };
+  Cloud identical, collinear, vertical_plane, two;
+  for (int i = 0; i < 50; ++i) {
+    identical.push_back(pcl::PointXYZ(0.1f, 0.2f, 0.3f));
+    collinear.push_back(pcl::PointXYZ(0.01f * i, 0.02f * i, 0.03f * i));
+    vertical_plane.push_back(pcl::PointXYZ(0.01f * (i % 7), 0.01f * (i % 7), 0.01f * (i / 7)));
+  }
+  two.push_back(pcl::PointXYZ(0.f, 0.f, 0.f));
+  two.push_back(pcl::PointXYZ(1.f, 0.f, 0.f));
+  expect_input_error(identical);
+  expect_input_error(collinear);
+  expect_input_error(vertical_plane);
+  expect_input_error(two);
+  expect_input_error(Cloud());
+
+  Estimation no_input;
+  Histogram output;
+  EXPECT_THROW(no_input.compute(output), pcl_grasp::InputError);
+}
+
+TEST(CylinderHandleEstimation, RejectsBadParameters)
+{
+  Estimation estimation;
+  const auto expect_rejected = [&](auto change) {
+    Estimation::Parameters parameters;
+    change(parameters);
+    EXPECT_THROW(estimation.setParameters(parameters), pcl_grasp::ParameterError);
+  };
+  expect_rejected([](Estimation::Parameters& p) { p.rotation_steps = 3; });
+  expect_rejected([](Estimation::Parameters& p) { p.shell_width_fraction = -0.1; });
+  expect_rejected([](Estimation::Parameters& p) { p.shell_width_fraction = std::nan(""); });
+  expect_rejected([](Estimation::Parameters& p) { p.c = 0.0; });
+  expect_rejected([](Estimation::Parameters& p) { p.c = std::numeric_limits<double>::infinity(); });
+  expect_rejected([](Estimation::Parameters& p) { p.refit_iterations = -1; });
+  EXPECT_NO_THROW(estimation.setParameters({}));
+}
+
+TEST(CylinderHandleEstimation, ValuesOnGeneratedObjects)
+{
+  for (const std::string& kind : pcl_grasp::synthetic::objectKinds()) {
+    const Cloud::Ptr cloud = sample(pcl_grasp::synthetic::makeObject(kind));
+    pcl_grasp::UprightAlignment<pcl::PointXYZ> align;
+    align.setParameters({Eigen::Vector3f::UnitZ(), true});
+    align.setInputCloud(cloud);
+    auto aligned = std::make_shared<Cloud>();
+    align.filter(*aligned);
+    Estimation estimation;
+    const float value = computeValue(estimation, aligned);
+    std::printf("| %-8s | %.4f | %.4f |\n", kind.c_str(), value, estimation.getRatio());
+    EXPECT_TRUE(value >= 0.f && value <= 1.f);
+    if (kind == "mug")
+      EXPECT_GT(value, 0.8f);
+  }
+}
