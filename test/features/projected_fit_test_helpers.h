@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cloud_fixtures.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -31,18 +33,10 @@ using Rectangles = pcl_grasp::ProjectedRectangleFit<pcl::PointXYZ>;
 
 namespace projected_fit_test
 {
-inline constexpr double kPi = 3.14159265358979323846;
+using pcl_grasp_test::halfDensity;
+using pcl_grasp_test::sample;
 
-inline Cloud::Ptr
-sample(const pcl_grasp::TriangleMesh& mesh, std::size_t n = 5000, std::uint32_t seed = 1)
-{
-  pcl_grasp::MeshSampler sampler;
-  sampler.setInputMesh(std::make_shared<pcl_grasp::TriangleMesh>(mesh));
-  sampler.setParameters({n, seed});
-  auto cloud = std::make_shared<Cloud>();
-  sampler.sample(*cloud);
-  return cloud;
-}
+inline constexpr double kPi = 3.14159265358979323846;
 
 template <typename Feature>
 std::array<float, 2>
@@ -81,26 +75,6 @@ transformed(const Cloud& cloud, const Eigen::Affine3f& transform)
   return result;
 }
 
-/** Voxel grid with the leaf (found by bisection) that leaves about half the points. */
-inline Cloud::Ptr
-halfDensity(const Cloud::ConstPtr& cloud)
-{
-  double lo = 1e-4, hi = 0.05;
-  auto result = std::make_shared<Cloud>();
-  for (int i = 0; i < 30; ++i) {
-    const double leaf = std::sqrt(lo * hi);
-    pcl_grasp::makeVoxelGridStage<pcl::PointXYZ>({static_cast<float>(leaf), 1})
-      ->apply(cloud, *result);
-    const double ratio = static_cast<double>(result->size()) / static_cast<double>(cloud->size());
-    if (ratio > 0.55)
-      lo = leaf;
-    else if (ratio < 0.45)
-      hi = leaf;
-    else
-      break;
-  }
-  return result;
-}
 
 /** Points on a line y = 0.5 x in XY (a vertical sheet seen from above), z spread over [0, 0.1]. */
 inline Cloud::Ptr

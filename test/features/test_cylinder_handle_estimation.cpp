@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cloud_fixtures.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,18 +27,9 @@ using Estimation = pcl_grasp::CylinderHandleEstimation<pcl::PointXYZ>;
 
 namespace
 {
+using pcl_grasp_test::sample;
 constexpr float kMugRadius = 0.04f;  // MugParameters default
 
-Cloud::Ptr
-sample(const pcl_grasp::TriangleMesh& mesh, std::size_t n = 5000, std::uint32_t seed = 1)
-{
-  pcl_grasp::MeshSampler sampler;
-  sampler.setInputMesh(std::make_shared<pcl_grasp::TriangleMesh>(mesh));
-  sampler.setParameters({n, seed});
-  auto cloud = std::make_shared<Cloud>();
-  sampler.sample(*cloud);
-  return cloud;
-}
 
 Cloud::Ptr
 sampleMug(float handle_angle_rad, std::size_t n = 5000)

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cloud_fixtures.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,18 +27,10 @@ using Hough = pcl_grasp::HoughHandleEstimation<pcl::PointXYZ>;
 
 namespace
 {
+using pcl_grasp_test::halfDensity;
+using pcl_grasp_test::sample;
 constexpr double kPi = 3.14159265358979323846;
 
-Cloud::Ptr
-sample(const pcl_grasp::TriangleMesh& mesh, std::size_t n = 5000, std::uint32_t seed = 1)
-{
-  pcl_grasp::MeshSampler sampler;
-  sampler.setInputMesh(std::make_shared<pcl_grasp::TriangleMesh>(mesh));
-  sampler.setParameters({n, seed});
-  auto cloud = std::make_shared<Cloud>();
-  sampler.sample(*cloud);
-  return cloud;
-}
 
 Cloud::Ptr
 alignedObject(const std::string& kind)
@@ -114,26 +108,6 @@ shuffled(const Cloud& cloud)
   return result;
 }
 
-/** Voxel grid with the leaf (found by bisection) that leaves about half the points. */
-Cloud::Ptr
-halfDensity(const Cloud::ConstPtr& cloud)
-{
-  double lo = 1e-4, hi = 0.05;
-  auto result = std::make_shared<Cloud>();
-  for (int i = 0; i < 30; ++i) {
-    const double leaf = std::sqrt(lo * hi);
-    pcl_grasp::makeVoxelGridStage<pcl::PointXYZ>({static_cast<float>(leaf), 1})
-      ->apply(cloud, *result);
-    const double ratio = static_cast<double>(result->size()) / static_cast<double>(cloud->size());
-    if (ratio > 0.55)
-      lo = leaf;
-    else if (ratio < 0.45)
-      hi = leaf;
-    else
-      break;
-  }
-  return result;
-}
 
 }  // namespace
 

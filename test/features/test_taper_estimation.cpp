@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cloud_fixtures.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -25,6 +27,7 @@ using Estimation = pcl_grasp::TaperEstimation<pcl::PointXYZ>;
 
 namespace
 {
+using pcl_grasp_test::halfDensity;
 Cloud::Ptr
 sample(const pcl_grasp::TriangleMesh& mesh, std::size_t num_points = 5000, std::uint32_t seed = 1)
 {
@@ -79,27 +82,6 @@ expectInputError(const std::function<void()>& call, const std::string& fragment)
   }
 }
 
-/** A voxel grid leaf that keeps between 45% and 55% of the points, found by bisection. */
-Cloud::Ptr
-halfDensity(const Cloud::ConstPtr& cloud)
-{
-  double lo = 1e-4, hi = 0.05;
-  auto output = std::make_shared<Cloud>();
-  for (int i = 0; i < 40; ++i) {
-    const double leaf = std::sqrt(lo * hi);
-    pcl_grasp::makeVoxelGridStage<pcl::PointXYZ>({static_cast<float>(leaf), 1})
-        ->apply(cloud, *output);
-    const double kept = static_cast<double>(output->size()) / static_cast<double>(cloud->size());
-    if (kept > 0.55)
-      lo = leaf;
-    else if (kept < 0.45)
-      hi = leaf;
-    else
-      return output;
-  }
-  ADD_FAILURE() << "no leaf size halves the density";
-  return output;
-}
 
 struct SliceCounts
 {
