@@ -178,6 +178,15 @@ validateEndSliceParameters(const EndSliceParameters& parameters, const std::stri
                          std::to_string(p.outline_sectors));
 }
 
+void
+validateProjectedFitParameters(const EndSliceParameters& ends, double c,
+                               const std::string& class_name)
+{
+  validateEndSliceParameters(ends, class_name);
+  if (!(std::isfinite(c) && c > 0.0))
+    throw ParameterError(class_name + ": c must be finite and > 0, got " + std::to_string(c));
+}
+
 std::array<ProjectedEnd, 2>
 extractProjectedEnds(const std::vector<Eigen::Vector3d>& points,
                      const EndSliceParameters& parameters, const std::string& class_name)

@@ -29,16 +29,8 @@ using Estimation = pcl_grasp::AxisRatioEstimation<pcl::PointXYZ>;
 namespace
 {
 using pcl_grasp_test::halfDensity;
-Cloud::Ptr
-sample(const pcl_grasp::TriangleMesh& mesh, std::size_t num_points = 5000, std::uint32_t seed = 1)
-{
-  pcl_grasp::MeshSampler sampler;
-  sampler.setInputMesh(std::make_shared<pcl_grasp::TriangleMesh>(mesh));
-  sampler.setParameters({num_points, seed});
-  auto cloud = std::make_shared<Cloud>();
-  sampler.sample(*cloud);
-  return cloud;
-}
+using pcl_grasp_test::sample;
+
 
 Cloud::Ptr
 alignedObject(const std::string& kind)

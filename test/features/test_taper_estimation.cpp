@@ -28,16 +28,8 @@ using Estimation = pcl_grasp::TaperEstimation<pcl::PointXYZ>;
 namespace
 {
 using pcl_grasp_test::halfDensity;
-Cloud::Ptr
-sample(const pcl_grasp::TriangleMesh& mesh, std::size_t num_points = 5000, std::uint32_t seed = 1)
-{
-  pcl_grasp::MeshSampler sampler;
-  sampler.setInputMesh(std::make_shared<pcl_grasp::TriangleMesh>(mesh));
-  sampler.setParameters({num_points, seed});
-  auto cloud = std::make_shared<Cloud>();
-  sampler.sample(*cloud);
-  return cloud;
-}
+using pcl_grasp_test::sample;
+
 
 /** A cone standing on its base (radius r on z = 0), apex at height h. */
 Cloud::Ptr

@@ -41,6 +41,12 @@ struct EndSliceParameters
 void
 validateEndSliceParameters(const EndSliceParameters& parameters, const std::string& class_name);
 
+/** The parameters of a fit to the projected ends: the end slices, and the design parameter c of
+ * fitErrorToFeature (finite, > 0). Throws ParameterError naming class_name and the field. */
+void
+validateProjectedFitParameters(const EndSliceParameters& ends, double c,
+                               const std::string& class_name);
+
 /** One end of the object, projected onto the XY plane. */
 struct ProjectedEnd
 {

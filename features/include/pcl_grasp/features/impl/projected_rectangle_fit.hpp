@@ -33,10 +33,7 @@ template <typename PointInT>
 void
 ProjectedRectangleFit<PointInT>::setParameters(const Parameters& parameters)
 {
-  validateEndSliceParameters(parameters.ends, this->getClassName());
-  if (!(std::isfinite(parameters.c) && parameters.c > 0.0))
-    throw ParameterError(this->getClassName() + ": c must be finite and > 0, got " +
-                         std::to_string(parameters.c));
+  validateProjectedFitParameters(parameters.ends, parameters.c, this->getClassName());
   parameters_ = parameters;
 }
 
