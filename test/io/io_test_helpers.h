@@ -3,6 +3,7 @@
 // Helpers shared by the io tests: a known mesh, byte encoders, and error-message checks.
 
 #include <pcl_grasp/errors.h>
+#include <pcl_grasp/io/geometry.h>
 #include <pcl_grasp/triangle_mesh.h>
 
 #include <gtest/gtest.h>
@@ -38,6 +39,15 @@ appendBytes(std::string& out, T value, bool big_endian = false)
 }
 
 /** The message of the InputError that f throws, or a description of what happened instead. */
+/** Expects the geometry to be exactly unitTetrahedron(). */
+inline void
+expectTetra(const pcl_grasp::io::Geometry& geometry)
+{
+  const pcl_grasp::TriangleMesh tetra = unitTetrahedron();
+  EXPECT_EQ(geometry.points, tetra.vertices);
+  EXPECT_EQ(geometry.triangles, tetra.triangles);
+}
+
 inline std::string
 inputErrorMessage(const std::function<void()>& f)
 {

@@ -13,14 +13,6 @@ using io::Geometry;
 namespace
 {
 const char* kTetraVertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
-
-void
-expectTetra(const Geometry& geometry)
-{
-  const TriangleMesh tetra = unitTetrahedron();
-  EXPECT_EQ(geometry.points, tetra.vertices);
-  EXPECT_EQ(geometry.triangles, tetra.triangles);
-}
 }  // namespace
 
 TEST(ObjReader, ReadsTrianglesFromAFile)

@@ -13,14 +13,6 @@ using io::Geometry;
 namespace
 {
 const char* kTetraBody = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
-
-void
-expectTetra(const Geometry& geometry)
-{
-  const TriangleMesh tetra = unitTetrahedron();
-  EXPECT_EQ(geometry.points, tetra.vertices);
-  EXPECT_EQ(geometry.triangles, tetra.triangles);
-}
 }  // namespace
 
 TEST(OffReader, ReadsAFile)
