@@ -1,0 +1,110 @@
+#pragma once
+
+#include <pcl_grasp/dataset_manifest.h>
+#include <pcl_grasp/triangle_mesh.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Geometry>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pcl_grasp
+{
+/** How an object mesh becomes the clouds a classifier trains and is tested on.
+ * full: one surface sample of the whole mesh (the paper's full models).
+ * partial: single views from a virtual Kinect (what a robot sees). */
+enum class ViewProtocol
+{
+  full,
+  partial
+};
+
+/** "full" or "partial". */
+const char*
+toString(ViewProtocol protocol);
+/** Inverse of toString; throws ParameterError naming the valid values otherwise. */
+ViewProtocol
+parseViewProtocol(const std::string& name);
+
+struct ViewProtocolParameters
+{
+  std::size_t full_points = 5000;    ///< points of a full view; in [1, MeshSampler::kMaxPoints]
+  std::size_t partial_views = 4;     ///< partial views per object; in [1, 1000]
+  double min_camera_distance_m = 0.6;  ///< camera to object centre, metres; > 0
+  double max_camera_distance_m = 1.2;  ///< metres; >= min_camera_distance_m
+  double min_elevation_deg = 15.0;   ///< camera above the table plane, degrees; in [-90, 90]
+  double max_elevation_deg = 60.0;   ///< degrees; in [min_elevation_deg, 90]
+  bool depth_noise = true;           ///< Kinect axial noise (VirtualScanner::noiseSigma)
+  /** A partial view with fewer points is drawn again from a new viewpoint, up to max_redraws
+   * times, then skipped (and counted in ViewReport). */
+  std::size_t min_partial_points = 200;
+  std::size_t max_redraws = 5;       ///< in [0, 100]
+  unsigned seed = 1;                 ///< protocol-wide seed, combined with each object's seed
+};
+
+/** Pose of one view that makeViews produced. */
+struct ViewPose
+{
+  /** Maps the input mesh (as given, before it is stood on z = 0) into the view's cloud frame. */
+  Eigen::Affine3f mesh_to_view = Eigen::Affine3f::Identity();
+  double yaw_rad = 0.0;        ///< object turned about +Z before viewing
+  double azimuth_rad = 0.0;    ///< partial: camera azimuth about the object, from +X (world)
+  double elevation_rad = 0.0;  ///< partial: camera elevation above the table
+  double distance_m = 0.0;     ///< partial: camera to the centre of the object's bounds
+  std::size_t attempts = 1;    ///< draws this view took (1 = no redraw)
+};
+
+/** What makeViews did. */
+struct ViewReport
+{
+  std::vector<ViewPose> poses;     ///< one per returned view, in order
+  std::size_t skipped_views = 0;   ///< partial views given up after max_redraws redraws
+  std::size_t redraws = 0;         ///< draws rejected for too few points (skipped ones included)
+};
+
+/** Throws ParameterError naming the field if a value is outside its documented range. */
+void
+validateViewProtocolParameters(const ViewProtocolParameters& parameters);
+
+/** The clouds a classifier sees of one object, in a table frame like the real segments'
+ * (real_segments.h): +Z up, the table at z = 0, the origin at the cloud's centroid projected onto
+ * the table.
+ *
+ * The mesh (upright, +Z up, metres: see loadUprightMesh) is first stood on z = 0 with the centre of
+ * its bounds on the Z axis, then turned by a random yaw about Z.
+ * - full: one cloud of full_points points sampled by area (MeshSampler).
+ * - partial: partial_views clouds from VirtualScanner, each with its own yaw, a camera at a random
+ *   azimuth, elevation in [min_elevation_deg, max_elevation_deg] and distance in
+ *   [min_camera_distance_m, max_camera_distance_m], looking at the centre of the object's bounds,
+ *   with depth noise if asked. The scanner gives world (table) coordinates; each view is then
+ *   turned about Z so that +X points horizontally from the camera towards the cloud's centroid,
+ *   as in the real segments (the camera at y = 0, x < 0). sensor_origin_ and sensor_orientation_
+ *   hold the camera in that frame.
+ *
+ * Angles, distances and sampler/noise seeds come from one std::mt19937_64 seeded by
+ * (parameters.seed, object_seed): the same mesh, parameters and seeds always give the same clouds.
+ * A partial view that has fewer than min_partial_points points is redrawn; after max_redraws
+ * redraws it is skipped, so fewer than partial_views clouds may come back (report->skipped_views).
+ *
+ * Throws ParameterError for bad parameters, InputError for an empty or degenerate mesh. */
+std::vector<pcl::PointCloud<pcl::PointXYZ>>
+makeViews(const TriangleMesh& upright_mesh_in_metres, ViewProtocol protocol,
+          const ViewProtocolParameters& parameters, std::uint64_t object_seed,
+          ViewReport* report = nullptr);
+
+/** A stable seed for an object from its manifest path (FNV-1a of relative_path), so that an object
+ * gets the same views whatever else is in the manifest. */
+std::uint64_t
+objectSeed(const ManifestEntry& entry);
+
+/** Loads a manifest row's mesh (io::loadMesh) with its rotation R and scale_to_m applied: +Z up,
+ * metres. Throws InputError "<path>: ..." if the file cannot be read or has no faces. */
+TriangleMesh
+loadUprightMesh(const ManifestEntry& entry);
+
+}  // namespace pcl_grasp
