@@ -157,7 +157,7 @@ constexpr Signature kRoundingTolerance = {5e-3f, 5e-3f, 5e-3f, 5e-3f, 5e-3f, 5e-
 /** Tolerance per entry at half the density: the blocks' own documented bound, 0.05, for the
  * slice counts (tapers, end fractions) and the end fits, whose outlines the voxel grid thins
  * unevenly; 0.02 for the axis ratios and the handle (robust extents and a ratio of point counts
- * over the whole object). Measured maxima are in docs/features/shape_signature.md. */
+ * over the whole object). Measured maxima are in docs/features.md (the shape signature, "Invariances"). */
 constexpr Signature kHalfDensityTolerance = {0.02f, 0.02f, 0.02f, 0.05f, 0.05f, 0.05f, 0.05f,
                                              0.05f, 0.05f, 0.05f, 0.05f, 0.05f, 0.05f, 0.02f};
 void

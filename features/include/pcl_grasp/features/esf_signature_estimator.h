@@ -31,7 +31,7 @@ struct EsfSignatureParameters
  * different seconds differ: on a 5000-point cylinder over 5 calls 1 s apart, mean |difference|
  * per bin 9e-5 and max 3e-3 (largest bin 0.03), an L1 distance of 0.06 between runs, as large as
  * that between two different samplings of the cylinder (0.065) and a fifth of that between the
- * cylinder and a box (0.33) (docs/features/peer_signatures.md); (2) it reseeds the process-wide
+ * cylinder and a box (0.33) (docs/features.md, "Peer signatures"); (2) it reseeds the process-wide
  * rand() state, so any code relying on srand() for reproducibility loses it after a call.
  * Neither can be controlled from outside; use one estimator per thread (rand() is shared) and do
  * not expect bit-identical ESF values across runs.
