@@ -34,6 +34,8 @@ foreach(module features classifiers grasping)
     add_subdirectory(${module})
   endif()
 endforeach()
+# The pipeline and the Classify facade (pcl_grasp/src/pipeline) sit on top of every module.
+include(cmake/pcl_grasp_pipeline.cmake)
 
 # The umbrella target a user links: pcl_grasp::pcl_grasp.
 add_library(pcl_grasp INTERFACE)

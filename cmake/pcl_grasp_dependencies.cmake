@@ -4,3 +4,4 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io filters features kdtree sear
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)

@@ -1,0 +1,9 @@
+# pcl_grasp::pipeline: headers in pcl_grasp/include/pcl_grasp/pipeline (installed with core's),
+# sources in pcl_grasp/src/pipeline. Defined after the modules it chains.
+file(GLOB pipeline_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/pcl_grasp/src/pipeline/*.cpp)
+if(pipeline_sources)
+  pcl_grasp_add_module(pipeline SHARES_HEADERS INCLUDE_DIR ${PROJECT_SOURCE_DIR}/pcl_grasp/include
+    SOURCES ${pipeline_sources}
+    DEPENDS pcl_grasp_grasping pcl_grasp_classifiers pcl_grasp_features pcl_grasp_io
+            pcl_grasp_filters pcl_grasp_core yaml-cpp)
+endif()
