@@ -1,0 +1,576 @@
+// Evaluates the classifier on a dataset manifest: for each signature, kernel, split and view
+// protocol, the paper's Table 2 figures, accuracy and the confusion matrix, as Markdown and JSON.
+#include "app_main.h"
+#include "json.h"
+#include "progress_bar.h"
+
+#include <pcl_grasp/classifiers/dataset_split.h>
+#include <pcl_grasp/classifiers/dataset_views.h>
+#include <pcl_grasp/classifiers/evaluation_protocol.h>
+#include <pcl_grasp/classifiers/one_vs_rest_svm.h>
+#include <pcl_grasp/classifiers/real_segments.h>
+#include <pcl_grasp/classifiers/synthetic_training_set.h>
+#include <pcl_grasp/errors.h>
+#include <pcl_grasp/features/signature_estimator.h>
+
+#include <boost/algorithm/string.hpp>
+#include <boost/program_options.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace po = boost::program_options;
+using namespace pcl_grasp;
+using pcl_grasp_apps::jsonNumber;
+using pcl_grasp_apps::jsonString;
+
+namespace
+{
+const std::vector<std::string> kClasses = {"bottle", "plate", "mug"};
+
+std::vector<std::string>
+splitList(const std::string& text)
+{
+  std::vector<std::string> items;
+  boost::split(items, text, boost::is_any_of(","));
+  items.erase(std::remove(items.begin(), items.end(), std::string()), items.end());
+  if (items.empty())
+    throw ParameterError("empty list '" + text + "'");
+  return items;
+}
+
+std::string
+percent(double value)
+{
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1) << 100.0 * value << "%";
+  return out.str();
+}
+
+/** One evaluated configuration, with what it was run on. */
+struct Row
+{
+  std::string signature;
+  std::string objects;  // "3 classes" or "3 classes + other"
+  ExperimentResult result;
+};
+
+std::string
+describeParameters(const std::vector<SvmParameters>& chosen)
+{
+  std::map<std::string, int> counts;
+  for (const auto& p : chosen) {
+    std::ostringstream key;
+    key << "C=" << p.C;
+    if (p.kernel != SvmParameters::Kernel::linear)
+      key << " gamma=" << std::setprecision(3) << p.gamma;
+    if (p.kernel == SvmParameters::Kernel::quadratic)
+      key << " degree=" << p.degree;
+    ++counts[key.str()];
+  }
+  const auto best = std::max_element(counts.begin(), counts.end(),
+                                     [](auto& a, auto& b) { return a.second < b.second; });
+  return best->first + (counts.size() > 1 ? " (" + std::to_string(best->second) + "/" +
+                                                std::to_string(chosen.size()) + ")"
+                                          : "");
+}
+
+std::string
+tableTwo(const EvaluationResult& result)
+{
+  std::ostringstream out;
+  out << "| |";
+  for (const auto& c : result.classes)
+    out << ' ' << c << " |";
+  out << "\n|---|";
+  for (std::size_t i = 0; i < result.classes.size(); ++i)
+    out << "---|";
+  out << '\n';
+  const std::vector<std::pair<std::string, double BinaryMetrics::*>> rows = {
+      {"Training error", &BinaryMetrics::train_error},
+      {"Testing error", &BinaryMetrics::test_error},
+      {"Test precision", &BinaryMetrics::precision},
+      {"Test recall", &BinaryMetrics::recall},
+      {"F1", &BinaryMetrics::f1}};
+  for (const auto& [name, member] : rows) {
+    out << "| " << name << " |";
+    for (const auto& m : result.per_class)
+      out << ' ' << percent(m.*member) << " |";
+    out << '\n';
+  }
+  return out.str();
+}
+
+/** "name (truth -> predicted, k of n views)" for every object with a wrong view. */
+std::vector<std::string>
+misclassified(const EvaluationResult& result, const std::vector<ManifestEntry>& entries)
+{
+  std::map<std::size_t, std::map<std::string, int>> wrong;
+  std::map<std::size_t, int> views;
+  for (const auto& o : result.outcomes) {
+    ++views[o.object];
+    const bool known = std::find(result.classes.begin(), result.classes.end(), o.truth) !=
+                       result.classes.end();
+    if (known ? o.predicted != o.truth : o.predicted != "unknown")
+      ++wrong[o.object][o.predicted];
+  }
+  std::vector<std::string> lines;
+  for (const auto& [object, predicted] : wrong) {
+    std::ostringstream line;
+    line << entries[object].relative_path << " (" << entries[object].label << " ->";
+    for (const auto& [label, n] : predicted)
+      line << ' ' << label << ' ' << n;
+    line << " of " << views[object] << ')';
+    lines.push_back(line.str());
+  }
+  return lines;
+}
+
+std::string
+resultJson(const Row& row, const std::vector<ManifestEntry>& entries)
+{
+  const auto& r = row.result;
+  const auto [mean, deviation] = meanAndDeviation(r.repeat_accuracy);
+  std::ostringstream out;
+  out << "{\"signature\":" << jsonString(row.signature) << ",\"objects\":" << jsonString(row.objects)
+      << ",\"split\":" << jsonString(toString(r.spec.split))
+      << ",\"views\":" << jsonString(toString(r.spec.views))
+      << ",\"kernel\":" << jsonString(kernelName(r.spec.parameters.kernel))
+      << ",\"folds\":" << r.spec.folds << ",\"repeats\":" << r.repeat_accuracy.size()
+      << ",\"accuracy\":" << jsonNumber(r.pooled.accuracy)
+      << ",\"accuracy_mean\":" << jsonNumber(mean) << ",\"accuracy_sd\":" << jsonNumber(deviation)
+      << ",\"object_accuracy\":" << jsonNumber(r.pooled.object_accuracy)
+      << ",\"test_rows\":" << r.pooled.outcomes.size() << ",\"per_class\":{";
+  for (std::size_t c = 0; c < r.pooled.classes.size(); ++c) {
+    const auto& m = r.pooled.per_class[c];
+    out << (c ? "," : "") << jsonString(r.pooled.classes[c])
+        << ":{\"train_error\":" << jsonNumber(m.train_error)
+        << ",\"test_error\":" << jsonNumber(m.test_error)
+        << ",\"precision\":" << jsonNumber(m.precision) << ",\"recall\":" << jsonNumber(m.recall)
+        << ",\"f1\":" << jsonNumber(m.f1) << "}";
+  }
+  out << "},\"confusion\":{";
+  const auto& labels = r.pooled.confusion.labels();
+  bool first = true;
+  for (const auto& truth : labels)
+    for (const auto& predicted : labels) {
+      const auto n = r.pooled.confusion.count(truth, predicted);
+      if (n == 0)
+        continue;
+      out << (first ? "" : ",") << jsonString(truth + "->" + predicted) << ":" << n;
+      first = false;
+    }
+  out << "},\"parameters\":"
+      << pcl_grasp_apps::jsonArray(r.chosen,
+                                   [](const SvmParameters& p) { return jsonString(p.toString()); })
+      << ",\"misclassified\":"
+      << pcl_grasp_apps::jsonArray(misclassified(r.pooled, entries),
+                                   [](const std::string& s) { return jsonString(s); })
+      << "}";
+  return out.str();
+}
+
+struct RealSegmentRow
+{
+  std::string signature;
+  std::string kernel;
+  std::size_t correct = 0, total = 0;
+  std::size_t hidden_handle_correct = 0, hidden_handle_total = 0;
+  ConfusionMatrix confusion{kClasses};
+  std::vector<std::string> wrong;
+};
+
+}  // namespace
+
+int
+main(int argc, char** argv)
+{
+  return pcl_grasp_apps::runApp("pcl_grasp_eval", [&]() {
+    std::string manifest_path, signatures_text, kernels_text, splits_text, views_text;
+    std::string json_path, markdown_path, real_segments_path;
+    ExperimentSpec base;
+    ViewProtocolParameters view_parameters;
+    ViewPreprocessing preprocessing;
+    bool with_other = false, no_grid = false, quiet = false;
+    double rejection_margin = 0.0;
+    std::size_t max_per_class = 0, synthetic_per_kind = 0;
+    po::options_description options(
+        "Usage: pcl_grasp_eval [--manifest PATH] [options]\n"
+        "Cross-validates the one-vs-rest SVM classifier on the objects of a dataset manifest and "
+        "prints the results as Markdown (and JSON with --json)");
+    options.add_options()("help,h", "show this help")(
+        "manifest", po::value(&manifest_path)->default_value("../shared/datasets/manifest.tsv"),
+        "dataset manifest.tsv (paths relative to its folder)")(
+        "signatures", po::value(&signatures_text)->default_value("ours,esf,vfh"),
+        "comma-separated signature names (registry names, e.g. ours, esf, vfh, ours+esf)")(
+        "kernels", po::value(&kernels_text)->default_value("linear,quadratic,rbf"),
+        "comma-separated kernels: linear, quadratic, rbf")(
+        "splits", po::value(&splits_text)->default_value("cv,holdout,source"),
+        "comma-separated splits: cv (stratified group k-fold), holdout (3/4 - 1/4), source "
+        "(leave one source out)")(
+        "views", po::value(&views_text)->default_value("full,partial"),
+        "comma-separated tested views: full, partial")(
+        "folds", po::value(&base.folds)->default_value(base.folds), "k of the k-fold split")(
+        "repeats", po::value(&base.repeats)->default_value(base.repeats),
+        "repetitions of cv and holdout with seeds seed, seed+1, ...")(
+        "seed", po::value(&base.seed)->default_value(base.seed), "split seed")(
+        "no-grid", po::bool_switch(&no_grid),
+        "use --C/--gamma as given instead of a nested grid search")(
+        "C", po::value(&base.parameters.C)->default_value(base.parameters.C), "SVM C without grid")(
+        "gamma", po::value(&base.parameters.gamma)->default_value(base.parameters.gamma),
+        "kernel gamma without grid (0: 1 / number of features)")(
+        "other", po::bool_switch(&with_other),
+        "also evaluate with the 'other' objects added (negatives in training; correct when "
+        "rejected as unknown)")(
+        "rejection-margin", po::value(&rejection_margin)->default_value(rejection_margin),
+        "rejection threshold used with --other")(
+        "points", po::value(&view_parameters.full_points)->default_value(view_parameters.full_points),
+        "points of a full view")(
+        "partial-views",
+        po::value(&view_parameters.partial_views)->default_value(view_parameters.partial_views),
+        "partial views per object")(
+        "view-seed", po::value(&view_parameters.seed)->default_value(view_parameters.seed),
+        "seed of the views")(
+        "voxel-leaf", po::value(&preprocessing.voxel_leaf_m)->default_value(0.f),
+        "VoxelGrid leaf (m) applied to every view before the signature; 0: off")(
+        "outlier-k", po::value(&preprocessing.outlier_mean_k)->default_value(0),
+        "StatisticalOutlierRemoval neighbours applied to every view; 0: off")(
+        "outlier-std", po::value(&preprocessing.outlier_stddev)->default_value(2.0),
+        "StatisticalOutlierRemoval standard-deviation multiplier")(
+        "synthetic", po::value(&synthetic_per_kind)->default_value(0),
+        "add this many generated objects of each household kind to every training side (never "
+        "tested)")(
+        "max-per-class", po::value(&max_per_class)->default_value(0),
+        "use at most this many objects per label (0: all), for quick runs")(
+        "real-segments", po::value(&real_segments_path),
+        "also train on every object and test on these real Kinect segments (their manifest.tsv)")(
+        "json", po::value(&json_path), "write every result as JSON to this file")(
+        "markdown,o", po::value(&markdown_path), "write the Markdown report here, not to stdout")(
+        "quiet,q", po::bool_switch(&quiet), "no progress bars");
+    po::variables_map vm;
+    po::store(po::parse_command_line(argc, argv, options), vm);
+    if (vm.count("help")) {
+      std::cout << options << std::endl;
+      return 0;
+    }
+    po::notify(vm);
+    base.grid = !no_grid;
+
+    const auto signature_names = splitList(signatures_text);
+    std::vector<SvmParameters::Kernel> kernels;
+    for (const auto& name : splitList(kernels_text))
+      kernels.push_back(kernelFromName(name));
+    std::vector<SplitKind> splits;
+    for (const auto& name : splitList(splits_text))
+      splits.push_back(parseSplitKind(name));
+    std::vector<ViewProtocol> view_kinds;
+    for (const auto& name : splitList(views_text))
+      view_kinds.push_back(parseViewProtocol(name));
+    for (const auto& name : signature_names)
+      makeSignatureEstimator(name);  // unknown names fail before the long work starts
+    std::vector<RealSegmentEntry> segments;
+    if (!real_segments_path.empty())
+      segments = readRealSegmentManifest(real_segments_path);
+
+    pcl_grasp_apps::ProgressBar bar(!quiet);
+    const auto started = std::chrono::steady_clock::now();
+    std::vector<std::string> labels_used = kClasses;
+    if (with_other)
+      labels_used.push_back("other");
+    auto objects = scorableForClasses(readManifest(manifest_path), labels_used);
+    if (max_per_class > 0) {
+      std::map<std::string, std::size_t> taken;
+      std::vector<ManifestEntry> kept;
+      for (const auto& e : objects)
+        if (taken[e.label]++ < max_per_class)
+          kept.push_back(e);
+      objects = kept;
+    }
+    if (objects.empty())
+      throw InputError(manifest_path + ": no scorable objects of the classes bottle, plate, mug");
+
+    const bool need_partial =
+        !segments.empty() ||
+        std::find(view_kinds.begin(), view_kinds.end(), ViewProtocol::partial) != view_kinds.end();
+    const DatasetViews full_views =
+        makeDatasetViews(objects, ViewProtocol::full, view_parameters,
+                         [&](std::size_t d, std::size_t t) { bar.update("full views", d, t); });
+    DatasetViews partial_views;
+    if (need_partial)
+      partial_views = makeDatasetViews(
+          objects, ViewProtocol::partial, view_parameters,
+          [&](std::size_t d, std::size_t t) { bar.update("partial views", d, t); });
+    for (const auto& failure : full_views.failures)
+      std::cerr << "pcl_grasp_eval: warning: " << failure << '\n';
+
+    std::vector<std::size_t> three_class_objects;
+    std::vector<ManifestEntry> three_class_entries;
+    for (std::size_t i = 0; i < objects.size(); ++i)
+      if (objects[i].label != "other") {
+        three_class_objects.push_back(i);
+        three_class_entries.push_back(objects[i]);
+      }
+
+    const auto synthetic = makeSyntheticTrainingObjects(synthetic_per_kind, view_parameters.seed);
+    std::vector<std::string> synthetic_names, synthetic_labels;
+    for (const auto& object : synthetic) {
+      synthetic_names.push_back(object.name);
+      synthetic_labels.push_back(object.label);
+    }
+    const DatasetViews synthetic_full =
+        makeSyntheticViews(synthetic, ViewProtocol::full, view_parameters);
+    DatasetViews synthetic_partial;
+    if (need_partial)
+      synthetic_partial = makeSyntheticViews(synthetic, ViewProtocol::partial, view_parameters);
+
+    std::vector<Row> rows;
+    std::vector<RealSegmentRow> real_rows;
+    std::map<std::string, std::pair<double, std::size_t>> signature_cost;
+    for (const auto& signature_name : signature_names) {
+      const auto signature = makeSignatureEstimator(signature_name);
+      const auto names = manifestNames(objects);
+      const auto labels = manifestLabels(objects);
+      ExperimentData all;
+      all.entries = objects;
+      all.full = computeFeatureTable(full_views.views, labels, names, *signature, preprocessing);
+      if (need_partial)
+        all.partial = computeFeatureTable(partial_views.views, labels, names, *signature,
+                                          preprocessing);
+      else
+        all.partial.entry_names = all.full.entry_names;
+      signature_cost[signature_name] = {
+          all.full.compute_microseconds + all.partial.compute_microseconds,
+          all.full.rows.size() + all.partial.rows.size()};
+      for (const auto& failure : all.full.failures)
+        std::cerr << "pcl_grasp_eval: warning: " << signature_name << ": " << failure << '\n';
+      for (const auto& failure : all.partial.failures)
+        std::cerr << "pcl_grasp_eval: warning: " << signature_name << ": " << failure << '\n';
+
+      // The three-class data: objects renumbered 0..n-1 in three_class_objects order.
+      ExperimentData three;
+      three.entries = three_class_entries;
+      std::map<std::size_t, std::size_t> renumber;
+      for (std::size_t k = 0; k < three_class_objects.size(); ++k)
+        renumber[three_class_objects[k]] = k;
+      for (auto [source, target] : {std::make_pair(&all.full, &three.full),
+                                    std::make_pair(&all.partial, &three.partial)}) {
+        *target = source->subset(three_class_objects);
+        for (auto& o : target->object)
+          o = renumber.at(o);
+      }
+
+      // Generated objects train only; their object indices follow each data set's entries.
+      const FeatureTable synthetic_full_table = computeFeatureTable(
+          synthetic_full.views, synthetic_labels, synthetic_names, *signature, preprocessing);
+      FeatureTable synthetic_partial_table;
+      synthetic_partial_table.entry_names = synthetic_full_table.entry_names;
+      if (need_partial)
+        synthetic_partial_table = computeFeatureTable(
+            synthetic_partial.views, synthetic_labels, synthetic_names, *signature, preprocessing);
+      for (ExperimentData* data : {&three, &all}) {
+        data->extra_full = synthetic_full_table;
+        data->extra_partial = synthetic_partial_table;
+        for (FeatureTable* table : {&data->extra_full, &data->extra_partial})
+          for (auto& o : table->object)
+            o += data->entries.size();
+      }
+
+      std::vector<std::pair<std::string, const ExperimentData*>> datasets = {
+          {"3 classes", &three}};
+      if (with_other)
+        datasets.emplace_back("3 classes + other", &all);
+      for (const auto& [objects_name, data] : datasets)
+        for (const auto split : splits)
+          for (const auto views : view_kinds)
+            for (const auto kernel : kernels) {
+              ExperimentSpec spec = base;
+              spec.split = split;
+              spec.views = views;
+              spec.parameters.kernel = kernel;
+              if (data == &all)
+                spec.parameters.rejection_margin = rejection_margin;
+              const std::string label = signature_name + " " + kernelName(kernel) + " " +
+                                        toString(split) + " " + toString(views);
+              rows.push_back({signature_name, objects_name,
+                              runExperiment(*data, spec, [&](std::size_t d, std::size_t t) {
+                                bar.update(label, d, t);
+                              })});
+            }
+
+      for (const auto kernel : kernels) {
+        if (segments.empty())
+          break;
+        // Parameters by grid search over all objects, then one model on every view of them.
+        SvmParameters parameters = base.parameters;
+        parameters.kernel = kernel;
+        FeatureTable train = three.full;
+        train.append(three.partial);
+        train.append(three.extra_full);
+        train.append(three.extra_partial);
+        std::vector<std::size_t> every(three.entries.size());
+        for (std::size_t i = 0; i < every.size(); ++i)
+          every[i] = i;
+        for (const auto o : three.extra_full.object)
+          every.push_back(o);
+        std::sort(every.begin(), every.end());
+        every.erase(std::unique(every.begin(), every.end()), every.end());
+        if (base.grid)
+          parameters = gridSearch(train, every,
+                                  stratifiedGroupKFold(manifestLabels(three.entries),
+                                                       manifestGroups(three.entries), 3,
+                                                       base.seed + 1000),
+                                  kClasses, parameters, base.grid_values);
+        OneVsRestSvm svm;
+        svm.train(train.rows, train.labels, kClasses, parameters);
+        RealSegmentRow real;
+        real.signature = signature_name;
+        real.kernel = kernelName(kernel);
+        for (const auto& segment : segments) {
+          if (!segment.isScorable() || std::find(kClasses.begin(), kClasses.end(),
+                                                 segment.classLabel()) == kClasses.end())
+            continue;
+          std::string predicted;
+          try {
+            predicted =
+                svm.predict(signature->compute(
+                              prepareForSignature(*loadRealSegment(segment), preprocessing)))
+                    .label;
+          }
+          catch (const InputError& error) {
+            predicted = "error";
+            std::cerr << "pcl_grasp_eval: warning: " << segment.file << ": " << error.what()
+                      << '\n';
+          }
+          const bool ok = predicted == segment.classLabel();
+          real.confusion.add(segment.label, predicted);
+          if (segment.hasHiddenHandle()) {
+            ++real.hidden_handle_total;
+            real.hidden_handle_correct += ok;
+          }
+          else {
+            ++real.total;
+            real.correct += ok;
+          }
+          if (!ok)
+            real.wrong.push_back(segment.file + " (" + segment.label + " -> " + predicted + ")");
+        }
+        real_rows.push_back(real);
+      }
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+    // Markdown report.
+    std::map<std::string, std::size_t> class_counts;
+    for (const auto& e : objects)
+      ++class_counts[e.label];
+    std::ostringstream md;
+    md << "# Classifier evaluation\n\nManifest `" << manifest_path << "`: " << objects.size()
+       << " scorable objects (";
+    bool first = true;
+    for (const auto& [label, n] : class_counts) {
+      md << (first ? "" : ", ") << label << ' ' << n;
+      first = false;
+    }
+    md << "). Full views: " << view_parameters.full_points << " surface points; partial views: "
+       << view_parameters.partial_views << " per object (virtual Kinect, depth noise), "
+       << partial_views.skipped_views << " skipped. "
+       << (synthetic.empty() ? std::string()
+                             : std::to_string(synthetic.size()) +
+                                   " generated objects added to every training side. ") << base.folds << "-fold CV and holdout "
+       << "repeated " << base.repeats << "x from seed " << base.seed << "; dup groups kept on one "
+       << "side; " << (base.grid ? "C, gamma, degree by nested 3-fold grid search" : "no grid search")
+       << ". Preprocessing of every view: " << preprocessing.toString()
+       << ". Accuracy is over tested views (mean +- sd over repeats). " << std::fixed
+       << std::setprecision(0) << seconds << " s.\n\n";
+    md << "## Summary\n\n| objects | split | views | signature | kernel | accuracy | per object | "
+          "test views | parameters |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& row : rows) {
+      const auto& r = row.result;
+      const auto [mean, deviation] = meanAndDeviation(r.repeat_accuracy);
+      md << "| " << row.objects << " | " << toString(r.spec.split) << " | "
+         << toString(r.spec.views) << " | " << row.signature << " | "
+         << kernelName(r.spec.parameters.kernel) << " | " << percent(r.pooled.accuracy);
+      if (r.repeat_accuracy.size() > 1)
+        md << " (" << percent(mean) << " +- " << percent(deviation) << ")";
+      md << " | " << percent(r.pooled.object_accuracy) << " | " << r.pooled.outcomes.size()
+         << " | " << describeParameters(r.chosen) << " |\n";
+    }
+    md << "\n## Signature cost\n\n| signature | mean time per view |\n|---|---|\n";
+    for (const auto& [name, cost] : signature_cost)
+      md << "| " << name << " | " << std::setprecision(2)
+         << (cost.second ? cost.first / cost.second / 1000.0 : 0.0) << " ms |\n";
+    if (!real_rows.empty()) {
+      md << "\n## Real Kinect segments\n\nTrained on every object (full and partial views), "
+            "tested on the scorable segments of `"
+         << real_segments_path
+         << "`. Mugs whose handle the camera cannot see are reported apart.\n\n"
+            "| signature | kernel | accuracy | mugs with hidden handle |\n|---|---|---|---|\n";
+      for (const auto& real : real_rows)
+        md << "| " << real.signature << " | " << real.kernel << " | " << real.correct << "/"
+           << real.total << " (" << percent(real.total ? double(real.correct) / real.total : 0.0)
+           << ") | " << real.hidden_handle_correct << "/" << real.hidden_handle_total << " |\n";
+      for (const auto& real : real_rows) {
+        md << "\n### " << real.signature << ", " << real.kernel << "\n\n"
+           << real.confusion.toMarkdown();
+        if (!real.wrong.empty()) {
+          md << "\nWrong:";
+          for (const auto& w : real.wrong)
+            md << " `" << w << "`;";
+          md << '\n';
+        }
+      }
+    }
+    md << "\n## Details (paper's Table 2 layout: each binary SVM's errors, precision, recall, F1)"
+          "\n";
+    for (const auto& row : rows) {
+      const auto& r = row.result;
+      md << "\n### " << row.objects << ", " << toString(r.spec.split) << ", "
+         << toString(r.spec.views) << " views, " << row.signature << ", "
+         << kernelName(r.spec.parameters.kernel) << ": " << percent(r.pooled.accuracy) << "\n\n"
+         << tableTwo(r.pooled) << '\n'
+         << r.pooled.confusion.toMarkdown();
+      const auto wrong =
+          misclassified(r.pooled, row.objects == "3 classes" ? three_class_entries : objects);
+      if (!wrong.empty()) {
+        md << "\nMisclassified (" << wrong.size() << "):";
+        for (const auto& w : wrong)
+          md << " `" << w << "`;";
+        md << '\n';
+      }
+    }
+    if (markdown_path.empty())
+      std::cout << md.str();
+    else {
+      std::ofstream out(markdown_path);
+      out << md.str();
+      if (!out)
+        throw InputError(markdown_path + ": cannot write");
+    }
+
+    if (!json_path.empty()) {
+      std::ofstream out(json_path);
+      out << "{\"manifest\":" << jsonString(manifest_path) << ",\"objects\":" << objects.size()
+          << ",\"seconds\":" << jsonNumber(seconds) << ",\"results\":[";
+      for (std::size_t i = 0; i < rows.size(); ++i)
+        out << (i ? ",\n" : "\n")
+            << resultJson(rows[i], rows[i].objects == "3 classes" ? three_class_entries : objects);
+      out << "\n],\"real_segments\":[";
+      for (std::size_t i = 0; i < real_rows.size(); ++i)
+        out << (i ? "," : "") << "{\"signature\":" << jsonString(real_rows[i].signature)
+            << ",\"kernel\":" << jsonString(real_rows[i].kernel)
+            << ",\"correct\":" << real_rows[i].correct << ",\"total\":" << real_rows[i].total
+            << ",\"hidden_handle_correct\":" << real_rows[i].hidden_handle_correct
+            << ",\"hidden_handle_total\":" << real_rows[i].hidden_handle_total << "}";
+      out << "]}\n";
+      if (!out)
+        throw InputError(json_path + ": cannot write");
+    }
+    return 0;
+  });
+}

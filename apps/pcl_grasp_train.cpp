@@ -1,0 +1,189 @@
+// Trains a model bundle (one-vs-rest SVMs + scaling + signature configuration) from a dataset
+// manifest, choosing C, gamma and degree by k-fold cross-validation over dup groups.
+#include "app_main.h"
+#include "progress_bar.h"
+
+#include <pcl_grasp/classifiers/dataset_split.h>
+#include <pcl_grasp/classifiers/dataset_views.h>
+#include <pcl_grasp/classifiers/evaluation_protocol.h>
+#include <pcl_grasp/classifiers/model_bundle.h>
+#include <pcl_grasp/errors.h>
+#include <pcl_grasp/features/signature_estimator.h>
+
+#include <boost/algorithm/string.hpp>
+#include <boost/program_options.hpp>
+
+#include <chrono>
+#include <ctime>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace po = boost::program_options;
+using namespace pcl_grasp;
+
+int
+main(int argc, char** argv)
+{
+  return pcl_grasp_apps::runApp("pcl_grasp_train", [&]() {
+    std::string manifest_path, output, signature_name, kernel_name, views_text;
+    ViewProtocolParameters view_parameters;
+    ViewPreprocessing preprocessing;
+    SvmParameters parameters;
+    std::size_t folds = 4;
+    unsigned seed = 1;
+    bool no_grid = false, with_other = false, quiet = false;
+    view_parameters.partial_views = 8;
+    po::options_description options(
+        "Usage: pcl_grasp_train [--manifest PATH] -o FOLDER [options]\n"
+        "Trains the one-vs-rest SVM classifier (bottle, plate, mug) on the objects of a dataset "
+        "manifest and writes a model bundle");
+    options.add_options()("help,h", "show this help")(
+        "manifest", po::value(&manifest_path)->default_value("../shared/datasets/manifest.tsv"),
+        "dataset manifest.tsv (paths relative to its folder)")(
+        "output,o", po::value(&output)->required(), "bundle folder to write")(
+        "signature", po::value(&signature_name)->default_value("ours"),
+        "signature registry name (ours, esf, vfh, ours+esf, ...)")(
+        "kernel", po::value(&kernel_name)->default_value("quadratic"), "linear, quadratic or rbf")(
+        "views", po::value(&views_text)->default_value("full,partial"),
+        "training views: full, partial or both")(
+        "points", po::value(&view_parameters.full_points)->default_value(view_parameters.full_points),
+        "points of a full view")(
+        "partial-views",
+        po::value(&view_parameters.partial_views)->default_value(view_parameters.partial_views),
+        "partial views per object")(
+        "view-seed", po::value(&view_parameters.seed)->default_value(view_parameters.seed),
+        "seed of the views")(
+        "voxel-leaf", po::value(&preprocessing.voxel_leaf_m)->default_value(0.f),
+        "VoxelGrid leaf (m) applied to every view before the signature; 0: off (use the "
+        "pipeline's filter settings)")(
+        "outlier-k", po::value(&preprocessing.outlier_mean_k)->default_value(0),
+        "StatisticalOutlierRemoval neighbours applied to every view; 0: off")(
+        "outlier-std", po::value(&preprocessing.outlier_stddev)->default_value(2.0),
+        "StatisticalOutlierRemoval standard-deviation multiplier")(
+        "folds", po::value(&folds)->default_value(folds), "k of the cross-validation")(
+        "seed", po::value(&seed)->default_value(seed), "seed of the folds")(
+        "no-grid", po::bool_switch(&no_grid), "train with --C, --gamma, --degree as given")(
+        "C", po::value(&parameters.C)->default_value(parameters.C), "SVM C without grid")(
+        "gamma", po::value(&parameters.gamma)->default_value(parameters.gamma),
+        "kernel gamma without grid (0: 1 / number of features)")(
+        "degree", po::value(&parameters.degree)->default_value(parameters.degree),
+        "quadratic kernel degree without grid")(
+        "probability", po::bool_switch(&parameters.probability), "also fit Platt probabilities")(
+        "other", po::bool_switch(&with_other),
+        "add the manifest's 'other' objects as negatives of every SVM")(
+        "rejection-margin",
+        po::value(&parameters.rejection_margin)->default_value(parameters.rejection_margin),
+        "predict 'unknown' when every margin is below this (-inf: never)")(
+        "quiet,q", po::bool_switch(&quiet), "no progress bar");
+    po::variables_map vm;
+    po::store(po::parse_command_line(argc, argv, options), vm);
+    if (vm.count("help")) {
+      std::cout << options << std::endl;
+      return 0;
+    }
+    po::notify(vm);
+    parameters.kernel = kernelFromName(kernel_name);
+    parameters.seed = seed;
+    parameters.validate();
+    const auto signature = makeSignatureEstimator(signature_name);
+    std::vector<std::string> view_names;
+    boost::split(view_names, views_text, boost::is_any_of(","));
+    std::vector<ViewProtocol> view_kinds;
+    for (const auto& name : view_names)
+      view_kinds.push_back(parseViewProtocol(name));
+
+    const std::vector<std::string> classes = {"bottle", "plate", "mug"};
+    std::vector<std::string> labels_used = classes;
+    if (with_other)
+      labels_used.push_back("other");
+    const auto objects = scorableForClasses(readManifest(manifest_path), labels_used);
+    if (objects.empty())
+      throw InputError(manifest_path + ": no scorable objects of the classes bottle, plate, mug");
+
+    const auto started = std::chrono::steady_clock::now();
+    pcl_grasp_apps::ProgressBar bar(!quiet);
+    FeatureTable table;
+    std::size_t skipped_views = 0;
+    for (const auto kind : view_kinds) {
+      const std::string label = std::string(toString(kind)) + " views";
+      const DatasetViews views = makeDatasetViews(
+          objects, kind, view_parameters,
+          [&](std::size_t d, std::size_t t) { bar.update(label, d, t); });
+      for (const auto& failure : views.failures)
+        std::cerr << "pcl_grasp_train: warning: " << failure << '\n';
+      skipped_views += views.skipped_views;
+      FeatureTable part =
+          computeFeatureTable(views.views, manifestLabels(objects), manifestNames(objects),
+                              *signature, preprocessing);
+      for (const auto& failure : part.failures)
+        std::cerr << "pcl_grasp_train: warning: " << failure << '\n';
+      table.append(part);
+    }
+
+    std::vector<std::size_t> every(objects.size());
+    for (std::size_t i = 0; i < every.size(); ++i)
+      every[i] = i;
+    const auto cv_folds =
+        stratifiedGroupKFold(manifestLabels(objects), manifestGroups(objects), folds, seed);
+    double cv_accuracy = 0.0;
+    if (!no_grid)
+      parameters = gridSearch(table, every, cv_folds, classes, parameters, ParameterGrid{},
+                              &cv_accuracy, [&](std::size_t d, std::size_t t) {
+                                bar.update("grid search", d, t);
+                              });
+    const EvaluationResult cv =
+        evaluateFolds(table, table, every, cv_folds, classes, parameters);
+    cv_accuracy = cv.accuracy;
+
+    OneVsRestSvm svm;
+    svm.train(table.rows, table.labels, classes, parameters);
+
+    std::map<std::string, std::size_t> counts;
+    for (const auto& e : objects)
+      ++counts[e.label];
+    std::ostringstream count_text, per_class;
+    for (const auto& [label, n] : counts)
+      count_text << (count_text.tellp() > 0 ? ", " : "") << label << ' ' << n;
+    for (std::size_t c = 0; c < classes.size(); ++c)
+      per_class << (c ? ", " : "") << classes[c] << " F1 " << std::fixed << std::setprecision(3)
+                << cv.per_class[c].f1;
+    const std::time_t now = std::time(nullptr);
+    char date[32];
+    std::strftime(date, sizeof(date), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    std::ostringstream command;
+    for (int i = 0; i < argc; ++i)
+      command << (i ? " " : "") << argv[i];
+    std::map<std::string, std::string> metadata = {
+        {"signature", signature_name},
+        {"classes", "bottle,plate,mug"},
+        {"manifest", manifest_path},
+        {"objects", count_text.str()},
+        {"views", views_text},
+        {"rows", std::to_string(table.rows.size())},
+        {"full_points", std::to_string(view_parameters.full_points)},
+        {"partial_views", std::to_string(view_parameters.partial_views)},
+        {"view_seed", std::to_string(view_parameters.seed)},
+        {"skipped_views", std::to_string(skipped_views)},
+        {"preprocessing", preprocessing.toString()},
+        {"cv", std::to_string(folds) + "-fold stratified over dup groups, seed " +
+                   std::to_string(seed)},
+        {"cv_accuracy", std::to_string(cv_accuracy)},
+        {"cv_per_class", per_class.str()},
+        {"parameters", parameters.toString()},
+        {"trained", date},
+        {"command", command.str()}};
+    saveBundle(output, svm, signature->configuration(), signature->size(), metadata);
+
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::cout << "pcl_grasp_train: " << output << ": signature " << signature_name << ", "
+              << objects.size() << " objects (" << count_text.str() << "), " << table.rows.size()
+              << " views, " << parameters.toString() << "\n"
+              << "  " << folds << "-fold CV accuracy " << std::fixed << std::setprecision(1)
+              << 100.0 * cv_accuracy << "% (" << per_class.str() << "), " << std::setprecision(0)
+              << seconds << " s\n";
+    return 0;
+  });
+}
