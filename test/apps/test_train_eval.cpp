@@ -1,0 +1,227 @@
+#include "test_support.h"
+
+#include <pcl_grasp/io/ply_writer.h>
+#include <pcl_grasp/synthetic/household_objects.h>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using pcl_grasp_test::appPath;
+using pcl_grasp_test::readFile;
+using pcl_grasp_test::runCommand;
+using pcl_grasp_test::TempDir;
+namespace synthetic = pcl_grasp::synthetic;
+
+namespace
+{
+/** A dataset of generated meshes, 4 objects per class in different sizes, and its manifest.tsv
+ * with the columns of the project's dataset manifest. */
+class TinyDataset : public ::testing::Test
+{
+protected:
+  void
+  SetUp() override
+  {
+    std::filesystem::create_directories(dir_.path() / "objects");
+    std::ostringstream manifest;
+    manifest << "path\tlabel\tambiguous\tquality\tup\tR\tscale_to_m\tmetric\theight_m\twidth_m\t"
+                "dup_group\tsource\tsource_repo\toriginal_path\tcommit\tlicense\tnote\n";
+    const auto add = [&](const std::string& name, const std::string& label,
+                         const pcl_grasp::TriangleMesh& mesh) {
+      const std::string relative = "objects/" + name + ".ply";
+      pcl_grasp::io::writePlyMesh(dir_.file(relative), mesh);
+      manifest << relative << '\t' << label << "\t0\tok\t+Z\t1,0,0,0,1,0,0,0,1\t1\t1\t0\t0\t"
+               << name << "\tgenerated\t-\t-\t-\tnone\t\n";
+    };
+    synthetic::GlassParameters glass;
+    add("glass", "bottle", synthetic::makeGlass(glass));
+    synthetic::BottleParameters bottle;
+    add("bottle", "bottle", synthetic::makeBottle(bottle));
+    bottle.body_radius = 0.04f;
+    bottle.body_height = 0.18f;
+    bottle.neck_radius = 0.015f;
+    add("bottle_large", "bottle", synthetic::makeBottle(bottle));
+    synthetic::CanParameters can;
+    add("can", "bottle", synthetic::makeCan(can));
+
+    synthetic::BowlParameters bowl;
+    add("bowl", "plate", synthetic::makeBowl(bowl));
+    bowl.top_radius = 0.09f;
+    bowl.base_radius = 0.04f;
+    bowl.height = 0.07f;
+    add("bowl_large", "plate", synthetic::makeBowl(bowl));
+    synthetic::PlateParameters plate;
+    add("plate", "plate", synthetic::makePlate(plate));
+    plate.radius = 0.1f;
+    plate.well_radius = 0.065f;
+    plate.rim_width = 0.02f;
+    add("plate_small", "plate", synthetic::makePlate(plate));
+
+    synthetic::MugParameters mug;
+    add("mug", "mug", synthetic::makeMug(mug));
+    mug.radius = 0.045f;
+    mug.height = 0.1f;
+    add("mug_wide", "mug", synthetic::makeMug(mug));
+    mug.radius = 0.035f;
+    mug.height = 0.085f;
+    mug.handle_major_radius = 0.024f;
+    mug.handle_height = 0.045f;
+    add("mug_small", "mug", synthetic::makeMug(mug));
+    mug.radius = 0.04f;
+    mug.height = 0.11f;
+    mug.handle_major_radius = 0.03f;
+    mug.handle_height = 0.06f;
+    add("mug_tall", "mug", synthetic::makeMug(mug));
+    // Rows that must not be scored: an ambiguous one and a broken one whose file is missing.
+    pcl_grasp::io::writePlyMesh(dir_.file("objects/box_ambiguous.ply"), synthetic::makeBox());
+    manifest << "objects/box_ambiguous.ply\tmug\t1\tok\t+Z\t1,0,0,0,1,0,0,0,1\t1\t1\t0\t0\t\t"
+                "generated\t-\t-\t-\tnone\ta handle?\n"
+             << "objects/missing.ply\tbottle\t0\tbroken\t+Z\t1,0,0,0,1,0,0,0,1\t1\t1\t0\t0\t\t"
+                "generated\t-\t-\t-\tnone\ta fragment\n";
+    pcl_grasp_test::writeFile(manifest_path(), manifest.str());
+  }
+
+  std::string
+  manifest_path() const
+  {
+    return dir_.file("manifest.tsv");
+  }
+
+  int
+  run(const std::string& app, const std::string& arguments, std::string& output) const
+  {
+    return runCommand(appPath(app) + " " + arguments, output);
+  }
+
+  TempDir dir_;
+};
+
+std::string
+quoted(const std::string& text)
+{
+  return "'" + text + "'";
+}
+
+/** The lines of text that are not empty. */
+std::vector<std::string>
+lines(const std::string& text)
+{
+  std::vector<std::string> result;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty())
+      result.push_back(line);
+  return result;
+}
+
+}  // namespace
+
+TEST_F(TinyDataset, TrainWritesABundleAndPrintsTheCvAccuracy)
+{
+  const std::string bundle = dir_.file("bundle");
+  std::string output;
+  const int status = run("pcl_grasp_train",
+                         "--manifest " + quoted(manifest_path()) + " -o " + quoted(bundle) +
+                             " --points 1000 --partial-views 1 --folds 2 -q",
+                         output);
+  ASSERT_EQ(status, 0) << output;
+  for (const char* file : {"bottle.svm", "plate.svm", "mug.svm", "scaling.txt", "signature.txt",
+                           "metadata.yaml"})
+    EXPECT_TRUE(std::filesystem::is_regular_file(std::filesystem::path(bundle) / file)) << file;
+  EXPECT_NE(output.find("2-fold CV accuracy "), std::string::npos) << output;
+  // The ambiguous and the broken row are left out.
+  EXPECT_NE(output.find("12 objects (bottle 4, mug 4, plate 4)"), std::string::npos) << output;
+  EXPECT_EQ(output.find("warning"), std::string::npos) << output;
+  EXPECT_NE(readFile(bundle + "/metadata.yaml").find("cv_accuracy"), std::string::npos);
+}
+
+TEST_F(TinyDataset, TrainWithoutOutputFails)
+{
+  std::string output;
+  EXPECT_NE(run("pcl_grasp_train", "--manifest " + quoted(manifest_path()) + " -q", output), 0)
+      << output;
+  EXPECT_NE(output.find("pcl_grasp_train: error: "), std::string::npos) << output;
+  EXPECT_NE(output.find("--output"), std::string::npos) << output;
+}
+
+TEST_F(TinyDataset, TrainUnknownKernelIsAnErrorNamingIt)
+{
+  std::string output;
+  EXPECT_EQ(run("pcl_grasp_train", "--manifest " + quoted(manifest_path()) + " -o " +
+                                       quoted(dir_.file("bundle")) + " -q --kernel cubic",
+                output),
+            1)
+      << output;
+  EXPECT_NE(output.find("pcl_grasp_train: error: "), std::string::npos) << output;
+  EXPECT_NE(output.find("cubic"), std::string::npos) << output;
+}
+
+TEST_F(TinyDataset, EvalWritesJsonAndMarkdown)
+{
+  const std::string json = dir_.file("results.json"), markdown = dir_.file("results.md");
+  std::string output;
+  const int status = run("pcl_grasp_eval",
+                         "--manifest " + quoted(manifest_path()) +
+                             " --signatures ours --kernels linear --splits cv --folds 2"
+                             " --points 1000 --partial-views 1 --no-grid -q --json " +
+                             quoted(json) + " -o " + quoted(markdown),
+                         output);
+  ASSERT_EQ(status, 0) << output;
+
+  boost::property_tree::ptree tree;
+  std::istringstream json_text(readFile(json));
+  ASSERT_NO_THROW(boost::property_tree::read_json(json_text, tree)) << readFile(json);
+  EXPECT_EQ(tree.get<int>("objects"), 12);
+  const auto& results = tree.get_child("results");
+  ASSERT_EQ(results.size(), 2u);  // full and partial views
+  for (const auto& [key, result] : results) {
+    EXPECT_EQ(result.get<std::string>("signature"), "ours");
+    EXPECT_EQ(result.get<std::string>("kernel"), "linear");
+    EXPECT_EQ(result.get<std::string>("split"), "cv");
+    for (const char* field : {"accuracy", "accuracy_mean", "object_accuracy"}) {
+      const double value = result.get<double>(field);
+      EXPECT_GE(value, 0.0) << field;
+      EXPECT_LE(value, 1.0) << field;
+    }
+    EXPECT_GT(result.get<int>("test_rows"), 0);
+  }
+
+  const std::string md = readFile(markdown);
+  EXPECT_NE(md.find("| 3 classes | cv | full | ours | linear |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 3 classes | cv | partial | ours | linear |"), std::string::npos) << md;
+}
+
+TEST_F(TinyDataset, EvalMissingManifestIsOneErrorLineNamingIt)
+{
+  const std::string missing = dir_.file("no_such_manifest.tsv");
+  std::string output;
+  const int status =
+      run("pcl_grasp_eval", "--manifest " + quoted(missing) + " --signatures ours -q", output);
+  EXPECT_EQ(status, 1) << output;
+  const auto text = lines(output);
+  ASSERT_EQ(text.size(), 1u) << output;
+  EXPECT_EQ(text[0].rfind("pcl_grasp_eval: error: ", 0), 0u) << output;
+  EXPECT_NE(text[0].find(missing), std::string::npos) << output;
+}
+
+TEST_F(TinyDataset, EvalUnknownNamesAreErrorsNamingThem)
+{
+  for (const std::string option :
+       {"--signatures nosuchsig", "--kernels nosuchkernel", "--splits nosuchsplit"}) {
+    std::string output;
+    const int status =
+        run("pcl_grasp_eval", "--manifest " + quoted(manifest_path()) + " -q " + option, output);
+    EXPECT_EQ(status, 1) << option << ": " << output;
+    const std::string name = option.substr(option.find(' ') + 1);
+    EXPECT_NE(output.find("pcl_grasp_eval: error: "), std::string::npos) << output;
+    EXPECT_NE(output.find(name), std::string::npos) << output;
+  }
+}
