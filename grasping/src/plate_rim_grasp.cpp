@@ -1,0 +1,121 @@
+#include <pcl_grasp/grasping/plate_rim_grasp.h>
+
+#include "grasp_geometry.h"
+
+#include <Eigen/Eigenvalues>
+
+namespace pcl_grasp
+{
+PlateRimGrasp::PlateRimGrasp() : PlateRimGrasp(Parameters{}) {}
+
+PlateRimGrasp::PlateRimGrasp(const Parameters& parameters) : parameters_(parameters)
+{
+  using grasp_detail::text;
+  if (parameters.buckets < 2 || parameters.buckets > 1000)
+    throw ParameterError("PlateRimGrasp: buckets (" + std::to_string(parameters.buckets) +
+                         ") must lie in [2, 1000]");
+  if (!(std::isfinite(parameters.neighbourhood_radius) && parameters.neighbourhood_radius > 0.f))
+    throw ParameterError("PlateRimGrasp: neighbourhood_radius (" +
+                         text(parameters.neighbourhood_radius) + ") must be finite and > 0");
+  if (!(std::isfinite(parameters.clearance) && parameters.clearance >= 0.f))
+    throw ParameterError("PlateRimGrasp: clearance (" + text(parameters.clearance) +
+                         ") must be finite and >= 0");
+}
+
+Grasp
+PlateRimGrasp::estimate(const GraspRequest& request)
+{
+  using namespace grasp_detail;
+  const std::string estimator = name();
+  const std::vector<Eigen::Vector3f> points = finitePoints(request, estimator, kMinPoints);
+  const auto [z_min, z_max] = extentAlong(points, Eigen::Vector3f::UnitZ());
+  const auto [x_min, x_max] = extentAlong(points, Eigen::Vector3f::UnitX());
+  const auto [y_min, y_max] = extentAlong(points, Eigen::Vector3f::UnitY());
+
+  Grasp grasp;
+  grasp.strategy = estimator;
+  grasp.object_class = request.object_class;
+
+  // The paper's buckets: the point of maximum x in each slab of z.
+  const int buckets = parameters_.buckets;
+  const float height = z_max - z_min;
+  std::vector<int> best(buckets, -1);
+  int overall = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f& p = points[i];
+    const int b = height > 0.f
+                      ? std::min(buckets - 1, static_cast<int>((p.z() - z_min) / height * buckets))
+                      : 0;
+    if (best[b] < 0 || p.x() > points[best[b]].x())
+      best[b] = static_cast<int>(i);
+    if (p.x() > points[overall].x())
+      overall = static_cast<int>(i);
+  }
+  int largest = -1, smallest = -1;
+  for (const int index : best) {
+    if (index < 0)
+      continue;
+    if (largest < 0 || points[index].x() > points[largest].x())
+      largest = index;
+    if (smallest < 0 || points[index].x() < points[smallest].x())
+      smallest = index;
+  }
+  Eigen::Vector3f approach = points[smallest] - points[largest];
+  approach.y() = 0.f;
+  if (!(approach.norm() > 1e-6f * std::max(1.f, x_max - x_min))) {
+    grasp.warnings.push_back(estimator + ": every bucket reaches as far out; approached along -X");
+    approach = -Eigen::Vector3f::UnitX();
+  }
+  else if (approach.z() > 0.f) {
+    grasp.warnings.push_back(estimator +
+                             ": the widest slab is at the bottom, which the rule would approach "
+                             "from below; approached horizontally instead");
+    approach.z() = 0.f;
+  }
+  if (approach.norm() < 1e-6f)
+    approach = -Eigen::Vector3f::UnitX();
+  approach.normalize();
+
+  // The rim around the gripping point: its least-variance axis is the thin one.
+  const Eigen::Vector3f rim_point = points[overall];
+  std::vector<Eigen::Vector3f> near;
+  for (const auto& p : points)
+    if ((p - rim_point).norm() <= parameters_.neighbourhood_radius)
+      near.push_back(p);
+  Eigen::Vector3f thin = Eigen::Vector3f::UnitZ();
+  if (near.size() >= 3) {
+    const Eigen::Vector3f centre = mean(near);
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (const auto& p : near) {
+      const Eigen::Vector3d d = (p - centre).cast<double>();
+      covariance += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    thin = solver.eigenvectors().col(0).cast<float>();
+  }
+  if (std::abs(thin.dot(approach)) > 0.999f) {
+    // A rim whose thin axis is the approach cannot be closed across; close vertically.
+    grasp.warnings.push_back(estimator + ": the rim is thin along the approach");
+    thin = Eigen::Vector3f::UnitZ();
+  }
+  grasp.frame = Grasp::makeFrame(approach, thin);
+
+  const auto [lo, hi] = extentAlong(near, thin);
+  const float thickness = near.empty() ? 0.f : hi - lo;
+  grasp.position = rim_point + (0.5f * (lo + hi) - rim_point.dot(thin)) * thin;
+  const float cosine = std::max(0.2f, std::abs(grasp.closing().dot(thin)));
+  grasp.width = thickness / cosine + parameters_.clearance;
+
+  grasp.score = 1.f;
+  if (height > std::max(x_max - x_min, y_max - y_min)) {
+    grasp.warnings.push_back(estimator +
+                             ": the object is taller than wide, unlike a plate or bowl");
+    grasp.score = 0.5f;
+  }
+  checkOpening(grasp, request.gripper, "the rim");
+  if (!grasp.feasible)
+    grasp.score = 0.f;
+  return grasp;
+}
+
+}  // namespace pcl_grasp
