@@ -1,4 +1,5 @@
 #include <pcl_grasp/errors.h>
+#include <pcl_grasp/features/impl/order_statistics.hpp>
 #include <pcl_grasp/features/projected_ends.h>
 
 #include <Eigen/Eigenvalues>
@@ -207,10 +208,14 @@ extractProjectedEnds(const std::vector<Eigen::Vector3d>& points,
   const double object_size = (hi - lo).norm();
   if (!(object_size > 0.0))
     throw InputError(class_name + ": all points are identical");
-  std::sort(z.begin(), z.end());
+  // Only the k-th lowest and highest z are needed: two selections, not a sort.
+  std::vector<double> scratch;
+  scratch.reserve(z.size());
+  const double z_low_k = order_statistics::orderPair(z, k - 1, scratch).first;
+  const double z_high_k = order_statistics::orderPair(z, z.size() - k, scratch).first;
   const double height = hi.z() - lo.z();
-  const double t_low = std::max(parameters.slice_fraction * height, z[k - 1] - lo.z());
-  const double t_high = std::max(parameters.slice_fraction * height, hi.z() - z[z.size() - k]);
+  const double t_low = std::max(parameters.slice_fraction * height, z_low_k - lo.z());
+  const double t_high = std::max(parameters.slice_fraction * height, hi.z() - z_high_k);
   const double t_max = parameters.max_slice_fraction * height;
   if (t_low > t_max || t_high > t_max)
     throw InputError(class_name + ": fewer than " + std::to_string(k) + " points in the " +

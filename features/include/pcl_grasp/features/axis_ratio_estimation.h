@@ -86,6 +86,11 @@ public:
 
 protected:
   void computeFeature(PointCloudOut& output) override;
+  /** computeFeature() on the input's finite points, given. */
+  void computeFromPoints(const std::vector<Eigen::Vector3d>& points, PointCloudOut& output);
+  // The composite converts the finite points once and runs every block on them.
+  template <typename>
+  friend class ShapeSignatureEstimation;
 
 private:
   /** Candidate axes as columns: PCA eigenvectors or the identity. */
@@ -102,6 +107,9 @@ private:
   Eigen::Vector3d axis_lengths_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d axes_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d centroid_ = Eigen::Vector3d::Zero();
+  // Buffers kept between calls: fresh ones cost a page fault per 4 KiB on every compute().
+  mutable std::vector<double> values_scratch_, along_u_scratch_, along_v_scratch_, tail_scratch_,
+      reach_scratch_, shifted_scratch_;
 };
 
 }  // namespace pcl_grasp

@@ -123,6 +123,12 @@ public:
 
 protected:
   void computeFeature(PointCloudOut& output) override;
+  /** computeFeature() on the input's finite points, given with their indices in the input. */
+  void computeFromPoints(const std::vector<Eigen::Vector3d>& points,
+                         const pcl::Indices& point_indices, PointCloudOut& output);
+  // The composite converts the finite points once and runs every block on them.
+  template <typename>
+  friend class ShapeSignatureEstimation;
 
 private:
   /** Hull vertices (3D hull, or all points if the 3D hull is degenerate). */

@@ -58,10 +58,17 @@ protected:
       if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
         points.emplace_back(p.x, p.y, p.z);
     }
-    if (points.size() < min_points)
-      throw InputError(this->getClassName() + ": needs at least " + std::to_string(min_points) +
-                       " finite points, got " + std::to_string(points.size()));
+    requireFinitePoints(points.size(), min_points);
     return points;
+  }
+
+  /** Throws the InputError of finitePoints() if count < min_points. */
+  void
+  requireFinitePoints(std::size_t count, std::size_t min_points) const
+  {
+    if (count < min_points)
+      throw InputError(this->getClassName() + ": needs at least " + std::to_string(min_points) +
+                       " finite points, got " + std::to_string(count));
   }
 
   /** Makes output the single point of a global descriptor. */

@@ -85,6 +85,13 @@ public:
 
 protected:
   void computeFeature(PointCloudOut& output) override;
+  /** computeFeature() on the input's finite points (points_count of them) with their ends
+   * already extracted with parameters_.ends. */
+  void computeFromEnds(std::size_t points_count, const std::array<ProjectedEnd, 2>& ends,
+                       PointCloudOut& output);
+  // The composite converts the finite points once and runs every block on them.
+  template <typename>
+  friend class ShapeSignatureEstimation;
 
 private:
   Parameters parameters_;

@@ -96,6 +96,13 @@ private:
    * offset on. */
   template <typename Block, int N>
   void runBlock(Block& block, ShapeSignature14& output, int offset);
+  /** Gives a block this feature's input and indices, as runBlock does. */
+  template <typename Block>
+  void attach(Block& block) const;
+
+  // The finite points of the input and their indices, converted once for every block.
+  std::vector<Eigen::Vector3d> points_;
+  pcl::Indices point_indices_;
 
   Parameters parameters_;
   AxisRatioEstimation<PointInT> axis_ratio_;

@@ -93,6 +93,11 @@ public:
 
 protected:
   void computeFeature(PointCloudOut& output) override;
+  /** computeFeature() on the input's finite points, given. */
+  void computeFromPoints(const std::vector<Eigen::Vector3d>& points, PointCloudOut& output);
+  // The composite converts the finite points once and runs every block on them.
+  template <typename>
+  friend class ShapeSignatureEstimation;
 
 private:
   /** Grows the slices along one axis; fills the side results for that axis. */
@@ -105,6 +110,8 @@ private:
   std::array<std::size_t, 3> end_counts_{};
   Eigen::Vector3d minimum_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d maximum_ = Eigen::Vector3d::Zero();
+  // Buffers kept between calls: fresh ones cost a page fault per 4 KiB on every compute().
+  std::vector<double> coordinates_scratch_, tail_scratch_;
 };
 
 }  // namespace pcl_grasp

@@ -2,6 +2,7 @@
 
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/features/axis_ratio_estimation.h>
+#include <pcl_grasp/features/impl/order_statistics.hpp>
 
 #include <Eigen/Eigenvalues>
 
@@ -50,14 +51,12 @@ double
 AxisRatioEstimation<PointInT>::robustExtent(std::vector<double>& values) const
 {
   // Linearly interpolated quantile (type 7, as numpy's default) at fraction f.
-  const auto quantile = [&values](double f) {
+  const auto quantile = [&](double f) {
     const double position = f * static_cast<double>(values.size() - 1);
     const auto k = static_cast<std::size_t>(std::floor(position));
-    std::nth_element(values.begin(), values.begin() + k, values.end());
-    const double below = values[k];
+    const auto [below, above] = order_statistics::orderPair(values, k, tail_scratch_);
     if (k + 1 >= values.size())
       return below;
-    const double above = *std::min_element(values.begin() + k + 1, values.end());
     return below + (position - static_cast<double>(k)) * (above - below);
   };
   const double trim = parameters_.extent_trim_fraction;
@@ -93,40 +92,50 @@ AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& po
   const auto rank_low = static_cast<std::size_t>(std::floor(position_low));
   const auto rank_high = static_cast<std::size_t>(std::floor(position_high));
 
-  // Turning by at most kReach moves a point's coordinate w = a cos + b sin by at most `bound`, so
-  // only points within 2 bound of a tail's quantile at angle 0 can be in that tail at any angle
-  // searched: the quantiles of the tails alone are those of all points, at a fraction of the cost.
+  // Turning by at most kReach moves point i's coordinate w = a cos + b sin by at most
+  // d_i = |a_i| (1 - cos kReach) + |b_i| sin kReach. At every angle searched the (rank_low + 1)-th
+  // smallest w is then at most that of a + d, so only points with a - d below it can be in the
+  // low tail, and likewise for the high one: the quantiles of the tails alone are those of all
+  // points, at a fraction of the cost. The slack covers the rounding of w.
   struct Tails
   {
     std::vector<std::size_t> low, high;
   };
-  std::vector<double> values(n);
-  const auto tailsOf = [&](const std::vector<double>& a, const std::vector<double>& b) {
-    double bound = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-      bound = std::max(bound, std::abs(a[i]) * (1.0 - std::cos(kReach)) +
-                                  std::abs(b[i]) * std::sin(kReach));
-    values = a;
-    std::nth_element(values.begin(), values.begin() + (rank_low + 1), values.end());
-    const double low_limit = values[rank_low + 1] + 2.0 * bound;
-    std::nth_element(values.begin(), values.begin() + rank_high, values.end());
-    const double high_limit = values[rank_high] - 2.0 * bound;
-    Tails tails;
+  std::vector<double>& values = values_scratch_;
+  std::vector<double>& reach = reach_scratch_;
+  std::vector<double>& shifted = shifted_scratch_;
+  reach.resize(n);
+  shifted.resize(n);
+  const double turn_a = 1.0 - std::cos(kReach), turn_b = std::sin(kReach);
+  const auto tailsOf = [&](const std::vector<double>& a, const std::vector<double>& b,
+                           Tails& tails) {
+    double scale = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (a[i] <= low_limit)
+      reach[i] = std::abs(a[i]) * turn_a + std::abs(b[i]) * turn_b;
+      scale = std::max(scale, std::abs(a[i]) + std::abs(b[i]));
+      shifted[i] = a[i] + reach[i];
+    }
+    const double slack = 1e-9 * scale;
+    const double low_limit =
+        order_statistics::orderPair(shifted, rank_low + 1, tail_scratch_).first + slack;
+    for (std::size_t i = 0; i < n; ++i)
+      shifted[i] = a[i] - reach[i];
+    const double high_limit =
+        order_statistics::orderPair(shifted, rank_high, tail_scratch_).first - slack;
+    tails.low.clear();
+    tails.high.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (a[i] - reach[i] <= low_limit)
         tails.low.push_back(i);
-      if (a[i] >= high_limit)
+      if (a[i] + reach[i] >= high_limit)
         tails.high.push_back(i);
     }
-    return tails;
   };
   // The rank-th and next order statistics of the tail, interpolated at the position's fraction.
-  const auto quantile = [&values](std::size_t rank, double position) {
-    std::nth_element(values.begin(), values.begin() + rank, values.end());
-    const double below = values[rank];
+  const auto quantile = [&](std::size_t rank, double position) {
+    const auto [below, above] = order_statistics::orderPair(values, rank, tail_scratch_);
     if (rank + 1 >= values.size())
       return below;
-    const double above = *std::min_element(values.begin() + rank + 1, values.end());
     return below + (position - std::floor(position)) * (above - below);
   };
   const auto extentAt = [&](const std::vector<double>& a, const std::vector<double>& b,
@@ -142,15 +151,19 @@ AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& po
     return std::max(0.0, high - low);
   };
 
-  std::vector<double> along_u(n), along_v(n);
+  std::vector<double>& along_u = along_u_scratch_;
+  std::vector<double>& along_v = along_v_scratch_;
+  along_u.resize(n);
+  along_v.resize(n);
+  Tails tails_u, tails_v;
   for (const auto& [u, v] : {std::pair<int, int>{0, 1}, {0, 2}, {1, 2}}) {
     for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Vector3d d = points[i] - centroid_;
       along_u[i] = axes.col(u).dot(d);
       along_v[i] = axes.col(v).dot(d);
     }
-    const Tails tails_u = tailsOf(along_u, along_v);
-    const Tails tails_v = tailsOf(along_v, along_u);
+    tailsOf(along_u, along_v, tails_u);
+    tailsOf(along_v, along_u, tails_v);
     const auto area = [&](double angle) {
       const double c = std::cos(angle), s = std::sin(angle);
       return extentAt(along_u, along_v, tails_u, c, s) * extentAt(along_v, along_u, tails_v, c, -s);
@@ -180,7 +193,15 @@ template <typename PointInT>
 void
 AxisRatioEstimation<PointInT>::computeFeature(PointCloudOut& output)
 {
-  const std::vector<Eigen::Vector3d> points = this->finitePoints(kMinPoints);
+  computeFromPoints(this->finitePoints(kMinPoints), output);
+}
+
+template <typename PointInT>
+void
+AxisRatioEstimation<PointInT>::computeFromPoints(const std::vector<Eigen::Vector3d>& points,
+                                                 PointCloudOut& output)
+{
+  this->requireFinitePoints(points.size(), kMinPoints);
 
   double spread = 0.0;
   for (const auto& p : points)
@@ -196,10 +217,9 @@ AxisRatioEstimation<PointInT>::computeFeature(PointCloudOut& output)
   Eigen::Matrix3d candidates = candidateAxes(points);
   if (parameters_.use_principal_axes && parameters_.refine_axes)
     refineAxes(points, candidates);
-  std::vector<double> scratch;
   std::array<double, 3> lengths{};
   for (int i = 0; i < 3; ++i)
-    lengths[i] = robustExtent(points, candidates.col(i), scratch);
+    lengths[i] = robustExtent(points, candidates.col(i), values_scratch_);
 
   std::array<int, 3> order{0, 1, 2};
   std::stable_sort(order.begin(), order.end(),

@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace pcl_grasp
 {
@@ -23,12 +24,67 @@ cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d&
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
+/** The points left after dropping those well inside the polygon of the extreme points in eight
+ * directions (Akl-Toussaint): they cannot be hull vertices, and the margin, far above rounding,
+ * keeps every point near the hull's boundary, so the hull is the same. */
+inline std::vector<Eigen::Vector2d>
+hullCandidates(std::vector<Eigen::Vector2d> points)
+{
+  if (points.size() < 64)
+    return points;
+  constexpr int kDirections = 8;
+  const double dx[kDirections] = {1, 1, 0, -1, -1, -1, 0, 1};
+  const double dy[kDirections] = {0, 1, 1, 1, 0, -1, -1, -1};
+  std::size_t extreme[kDirections] = {};
+  double best[kDirections];
+  for (int k = 0; k < kDirections; ++k)
+    best[k] = -std::numeric_limits<double>::infinity();
+  Eigen::Vector2d lo = points.front(), hi = points.front();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d& p = points[i];
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+    for (int k = 0; k < kDirections; ++k) {
+      const double value = dx[k] * p.x() + dy[k] * p.y();
+      if (value > best[k]) {
+        best[k] = value;
+        extreme[k] = i;
+      }
+    }
+  }
+  std::vector<Eigen::Vector2d> polygon;
+  for (int k = 0; k < kDirections; ++k) {
+    const Eigen::Vector2d& p = points[extreme[k]];
+    if (polygon.empty() || p != polygon.back())
+      polygon.push_back(p);
+  }
+  while (polygon.size() > 1 && polygon.back() == polygon.front())
+    polygon.pop_back();
+  if (polygon.size() < 3)
+    return points;
+  const double size = (hi - lo).norm();
+  if (!(size > 0.0) || !std::isfinite(size))
+    return points;
+  const double margin = 1e-9 * size * size;
+  std::vector<Eigen::Vector2d> kept;
+  kept.reserve(points.size() / 4 + polygon.size());
+  for (const auto& p : points) {
+    bool inside = true;
+    for (std::size_t e = 0, m = polygon.size(); e < m && inside; ++e)
+      inside = cross(polygon[e], polygon[(e + 1) % m], p) > margin;
+    if (!inside)
+      kept.push_back(p);
+  }
+  return kept;
+}
+
 /** Counter-clockwise convex hull (Andrew's monotone chain), collinear points dropped. PCL's 2D
  * ConvexHull is not used: it picks its projection plane from rand()-chosen points and can loop
  * forever on collinear input. */
 inline std::vector<Eigen::Vector2d>
 convexHull2D(std::vector<Eigen::Vector2d> points)
 {
+  points = hullCandidates(std::move(points));
   std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
@@ -358,9 +414,17 @@ CylinderHandleEstimation<PointInT>::computeFeature(PointCloudOut& output)
       point_indices.push_back(index);
     }
   }
-  if (points.size() < kMinPoints)
-    throw InputError(this->getClassName() + ": needs at least " + std::to_string(kMinPoints) +
-                     " finite points, got " + std::to_string(points.size()));
+  computeFromPoints(points, point_indices, output);
+}
+
+template <typename PointInT>
+void
+CylinderHandleEstimation<PointInT>::computeFromPoints(const std::vector<Eigen::Vector3d>& points,
+                                                      const pcl::Indices& point_indices,
+                                                      PointCloudOut& output)
+{
+  handle_indices_.clear();
+  this->requireFinitePoints(points.size(), kMinPoints);
 
   // The top view of the 3D hull is the 2D hull of the top view; only the fit's points differ.
   const std::vector<Eigen::Vector3d> hull_3d =

@@ -138,7 +138,19 @@ ProjectedRectangleFit<PointInT>::computeFeature(PointCloudOut& output)
 {
   const auto points =
     this->finitePoints(static_cast<std::size_t>(parameters_.ends.min_slice_points));
-  ends_ = extractProjectedEnds(points, parameters_.ends, this->getClassName());
+  computeFromEnds(points.size(),
+                  extractProjectedEnds(points, parameters_.ends, this->getClassName()), output);
+}
+
+template <typename PointInT>
+void
+ProjectedRectangleFit<PointInT>::computeFromEnds(std::size_t points_count,
+                                                 const std::array<ProjectedEnd, 2>& ends,
+                                                 PointCloudOut& output)
+{
+  this->requireFinitePoints(points_count,
+                            static_cast<std::size_t>(parameters_.ends.min_slice_points));
+  ends_ = ends;
   this->makeSinglePoint(output);
   for (std::size_t i = 0; i < 2; ++i) {
     rectangles_[i] = ends_[i].collinear ? segmentRectangle(ends_[i].outline)

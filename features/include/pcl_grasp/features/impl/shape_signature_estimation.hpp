@@ -3,6 +3,9 @@
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/features/shape_signature_estimation.h>
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
 #include <string>
 
 // The blocks' member functions come from their own explicit instantiations (PointXYZ,
@@ -43,9 +46,9 @@ ShapeSignatureEstimation<PointInT>::setParameters(const Parameters& parameters)
 }
 
 template <typename PointInT>
-template <typename Block, int N>
+template <typename Block>
 void
-ShapeSignatureEstimation<PointInT>::runBlock(Block& block, ShapeSignature14& output, int offset)
+ShapeSignatureEstimation<PointInT>::attach(Block& block) const
 {
   block.setInputCloud(this->input_);
   // Without user indices the block makes its own over the whole cloud, exactly as when run alone.
@@ -53,6 +56,14 @@ ShapeSignatureEstimation<PointInT>::runBlock(Block& block, ShapeSignature14& out
     block.setIndices(pcl::IndicesPtr());
   else
     block.setIndices(this->indices_);
+}
+
+template <typename PointInT>
+template <typename Block, int N>
+void
+ShapeSignatureEstimation<PointInT>::runBlock(Block& block, ShapeSignature14& output, int offset)
+{
+  attach(block);
   pcl::PointCloud<pcl::Histogram<N>> values;
   block.compute(values);
   for (int i = 0; i < N; ++i)
@@ -63,15 +74,72 @@ template <typename PointInT>
 void
 ShapeSignatureEstimation<PointInT>::computeFeature(PointCloudOut& output)
 {
+  // The blocks get the finite points converted once, the rectangle fit the circle fit's ends when
+  // both cut them alike; every block checks its own minimum and runs in the order of the entries,
+  // so values and errors are those of the blocks run alone.
+  points_.clear();
+  point_indices_.clear();
+  points_.reserve(this->indices_->size());
+  point_indices_.reserve(this->indices_->size());
+  for (const auto index : *this->indices_) {
+    const PointInT& p = (*this->input_)[index];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
+      points_.emplace_back(p.x, p.y, p.z);
+      point_indices_.push_back(index);
+    }
+  }
   ShapeSignature14 signature;
-  runBlock<AxisRatioEstimation<PointInT>, 3>(axis_ratio_, signature, 0);
-  runBlock<TaperEstimation<PointInT>, 6>(taper_, signature, 3);
-  runBlock<ProjectedCircleFit<PointInT>, 2>(circle_, signature, 9);
-  runBlock<ProjectedRectangleFit<PointInT>, 2>(rectangle_, signature, 11);
+  const auto store = [&signature](const auto& block_output, int offset) {
+    const auto& h = block_output[0].histogram;
+    std::copy(std::begin(h), std::end(h), signature.histogram + offset);
+  };
+  {
+    attach(axis_ratio_);
+    pcl::PointCloud<pcl::Histogram<3>> values;
+    axis_ratio_.computeFromPoints(points_, values);
+    store(values, 0);
+  }
+  {
+    attach(taper_);
+    pcl::PointCloud<pcl::Histogram<6>> values;
+    taper_.computeFromPoints(points_, values);
+    store(values, 3);
+  }
+  const std::size_t min_ends = static_cast<std::size_t>(parameters_.circle.ends.min_slice_points);
+  {
+    attach(circle_);
+    circle_.requireFinitePoints(points_.size(), min_ends);
+    pcl::PointCloud<pcl::Histogram<2>> values;
+    circle_.computeFromEnds(
+        points_.size(),
+        extractProjectedEnds(points_, parameters_.circle.ends, circle_.getClassName()), values);
+    store(values, 9);
+  }
+  {
+    attach(rectangle_);
+    pcl::PointCloud<pcl::Histogram<2>> values;
+    const EndSliceParameters& a = parameters_.circle.ends;
+    const EndSliceParameters& b = parameters_.rectangle.ends;
+    if (a.slice_fraction == b.slice_fraction && a.max_slice_fraction == b.max_slice_fraction &&
+        a.min_slice_points == b.min_slice_points && a.outline_sectors == b.outline_sectors &&
+        a.outline_tolerance == b.outline_tolerance) {
+      rectangle_.computeFromEnds(points_.size(), circle_.getEnds(), values);
+    }
+    else {
+      rectangle_.requireFinitePoints(points_.size(), static_cast<std::size_t>(b.min_slice_points));
+      rectangle_.computeFromEnds(
+          points_.size(), extractProjectedEnds(points_, b, rectangle_.getClassName()), values);
+    }
+    store(values, 11);
+  }
   if (parameters_.handle == HandleMethod::hough)
     runBlock<HoughHandleEstimation<PointInT>, 1>(hough_handle_, signature, 13);
-  else
-    runBlock<CylinderHandleEstimation<PointInT>, 1>(cylinder_handle_, signature, 13);
+  else {
+    attach(cylinder_handle_);
+    pcl::PointCloud<pcl::Histogram<1>> values;
+    cylinder_handle_.computeFromPoints(points_, point_indices_, values);
+    store(values, 13);
+  }
   this->makeSinglePoint(output);
   output[0] = signature;
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <pcl_grasp/errors.h>
+#include <pcl_grasp/features/impl/order_statistics.hpp>
 #include <pcl_grasp/features/taper_estimation.h>
 
 #include <algorithm>
@@ -62,13 +63,12 @@ TaperEstimation<PointInT>::sliceAxis(const std::vector<Eigen::Vector3d>& points,
   if (extent > 0.0) {
     // The thickness each slice needs is set by the m-th nearest point to its end; the slice grows
     // in whole steps, so take the first step past both.
-    std::vector<double> c(n);
+    std::vector<double>& c = coordinates_scratch_;
+    c.resize(n);
     for (std::size_t i = 0; i < n; ++i)
       c[i] = points[i][axis];
-    std::nth_element(c.begin(), c.begin() + (m - 1), c.end());
-    const double lower_need = c[m - 1] - low;
-    std::nth_element(c.begin(), c.begin() + (n - m), c.end());
-    const double upper_need = high - c[n - m];
+    const double lower_need = order_statistics::orderPair(c, m - 1, tail_scratch_).first - low;
+    const double upper_need = high - order_statistics::orderPair(c, n - m, tail_scratch_).first;
     const double need = std::max(lower_need, upper_need);
     double k = std::max(1.0, std::ceil(need / step));
     t = std::min(k * step, half);
@@ -86,8 +86,15 @@ template <typename PointInT>
 void
 TaperEstimation<PointInT>::computeFeature(PointCloudOut& output)
 {
-  const std::vector<Eigen::Vector3d> points =
-      this->finitePoints(2 * parameters_.min_points_per_slice);
+  computeFromPoints(this->finitePoints(2 * parameters_.min_points_per_slice), output);
+}
+
+template <typename PointInT>
+void
+TaperEstimation<PointInT>::computeFromPoints(const std::vector<Eigen::Vector3d>& points,
+                                             PointCloudOut& output)
+{
+  this->requireFinitePoints(points.size(), 2 * parameters_.min_points_per_slice);
 
   minimum_ = points.front();
   maximum_ = points.front();
