@@ -1,0 +1,323 @@
+// pcl_grasp_classify: object files in, one JSON line (or a table row) per file out: the class,
+// the margins, the grasp in the file's frame, and the time of each pipeline stage.
+#include "app_main.h"
+#include "json.h"
+#include "progress_bar.h"
+
+#include <pcl_grasp/dataset_manifest.h>
+#include <pcl_grasp/errors.h>
+#include <pcl_grasp/io/load_options.h>
+#include <pcl_grasp/io/object_loader.h>
+#include <pcl_grasp/pipeline/pipeline.h>
+#include <pcl_grasp/pipeline/pipeline_config.h>
+
+#include <pcl/point_types.h>
+
+#include <boost/program_options.hpp>
+
+#include <glob.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace
+{
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+using pcl_grasp::ParameterError;
+using pcl_grasp_apps::jsonArray;
+using pcl_grasp_apps::jsonNumber;
+using pcl_grasp_apps::jsonString;
+
+constexpr const char* kApp = "pcl_grasp_classify";
+constexpr std::size_t kMaxPoints = 100000000;
+constexpr std::size_t kProgressMinFiles = 10;
+
+struct Job
+{
+  std::string name;  ///< as given (or the manifest's relative path)
+  std::string path;
+  double scale_to_m = 1.0;
+  Eigen::Vector3f up = Eigen::Vector3f::UnitZ();  ///< in file coordinates
+  std::string expected;                           ///< the manifest's label, if any
+};
+
+bool
+isObjectFile(const fs::path& path)
+{
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".pcd" || extension == ".ply" || extension == ".obj" ||
+         extension == ".stl" || extension == ".off";
+}
+
+/** Folders become their object files (recursively, sorted); globs are expanded; anything else is
+ * kept as given, so that a missing file is reported as that file's error. */
+std::vector<std::string>
+expandInputs(const std::vector<std::string>& inputs)
+{
+  std::vector<std::string> files;
+  for (const auto& input : inputs) {
+    std::error_code error;
+    if (fs::is_directory(input, error)) {
+      std::vector<std::string> found;
+      for (fs::recursive_directory_iterator it(input, error), end; !error && it != end;
+           it.increment(error))
+        if (it->is_regular_file(error) && isObjectFile(it->path()))
+          found.push_back(it->path().string());
+      std::sort(found.begin(), found.end());
+      files.insert(files.end(), found.begin(), found.end());
+    }
+    else if (input.find_first_of("*?[") != std::string::npos && !fs::exists(input, error)) {
+      glob_t matches{};
+      if (glob(input.c_str(), 0, nullptr, &matches) == 0)
+        for (std::size_t i = 0; i < matches.gl_pathc; ++i)
+          files.push_back(matches.gl_pathv[i]);
+      else
+        files.push_back(input);
+      globfree(&matches);
+    }
+    else
+      files.push_back(input);
+  }
+  return files;
+}
+
+std::string
+vectorJson(const Eigen::Vector3f& v)
+{
+  return "[" + jsonNumber(v.x()) + "," + jsonNumber(v.y()) + "," + jsonNumber(v.z()) + "]";
+}
+
+std::string
+resultJson(const Job& job, const pcl_grasp::PipelineResult& result)
+{
+  std::string out = "{\"file\":" + jsonString(job.name);
+  if (!job.expected.empty())
+    out += ",\"expected\":" + jsonString(job.expected);
+  out += ",\"class\":" + jsonString(result.label) +
+                    ",\"rejected\":" + (result.rejected ? "true" : "false") + ",\"margins\":{";
+  for (std::size_t i = 0; i < result.classes.size(); ++i)
+    out += (i ? "," : "") + jsonString(result.classes[i]) + ":" + jsonNumber(result.margins[i]);
+  out += "}";
+  if (!result.probabilities.empty()) {
+    out += ",\"probabilities\":{";
+    for (std::size_t i = 0; i < result.classes.size(); ++i)
+      out += (i ? "," : "") + jsonString(result.classes[i]) + ":" +
+             jsonNumber(result.probabilities[i]);
+    out += "}";
+  }
+  out += ",\"grasp\":";
+  if (result.has_grasp) {
+    const auto& g = result.grasp;
+    out += "{\"position\":" + vectorJson(g.position) + ",\"approach\":" + vectorJson(g.approach()) +
+           ",\"closing\":" + vectorJson(g.closing()) + ",\"width\":" + jsonNumber(g.width) +
+           ",\"score\":" + jsonNumber(g.score) + ",\"strategy\":" + jsonString(g.strategy) +
+           ",\"feasible\":" + (g.feasible ? "true" : "false") + "}";
+  }
+  else
+    out += "null";
+  out += ",\"timings_ms\":{";
+  for (std::size_t i = 0; i < result.timings_ms.size(); ++i)
+    out += (i ? "," : "") + jsonString(result.timings_ms[i].first) + ":" +
+           jsonNumber(result.timings_ms[i].second, 4);
+  out += "},\"warnings\":" +
+         jsonArray(result.warnings, [](const std::string& w) { return jsonString(w); }) +
+         ",\"points\":{\"input\":" + std::to_string(result.input_points) +
+         ",\"filtered\":" + std::to_string(result.filtered_points) + "}}";
+  return out;
+}
+
+void
+printTableHeader(std::ostream& out)
+{
+  char line[256];
+  std::snprintf(line, sizeof(line), "%-32s %-8s %8s  %-14s %8s  %-26s %9s", "file", "class",
+                "margin", "strategy", "width_mm", "position_m", "total_ms");
+  out << line << '\n';
+}
+
+std::string
+tableRow(const std::string& file, const pcl_grasp::PipelineResult& result)
+{
+  double best = result.margins.empty() ? 0.0 : result.margins[0];
+  for (const double m : result.margins)
+    best = std::max(best, m);
+  char position[64] = "-";
+  std::string strategy = "-";
+  char width[32] = "-";
+  if (result.has_grasp) {
+    const auto& p = result.grasp.position;
+    std::snprintf(position, sizeof(position), "(%.3f, %.3f, %.3f)", p.x(), p.y(), p.z());
+    std::snprintf(width, sizeof(width), "%.1f", 1000.0 * result.grasp.width);
+    strategy = result.grasp.strategy + (result.grasp.feasible ? "" : "!");
+  }
+  const double total = result.timing("total");
+  std::string shown = file.size() > 32 ? "..." + file.substr(file.size() - 29) : file;
+  char line[512];
+  std::snprintf(line, sizeof(line), "%-32s %-8s %8.3f  %-14s %8s  %-26s %9.1f", shown.c_str(),
+                result.label.c_str(), best, strategy.c_str(), width, position, total);
+  std::string row = line;
+  for (const auto& warning : result.warnings)
+    row += "\n    warning: " + warning;
+  return row;
+}
+
+/** The library's messages about a file usually start with its path already. */
+std::string
+withoutPrefix(const std::string& message, const std::string& path)
+{
+  const std::string prefix = path + ": ";
+  return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+}
+
+int
+run(int argc, char** argv)
+{
+  std::vector<std::string> inputs;
+  std::string config_path, model, up = "+Z", units = "m", format = "json", manifest;
+  std::size_t points = 5000;
+  bool quiet = false;
+
+  po::options_description visible(
+      "Usage: pcl_grasp_classify [options] FILE|FOLDER|GLOB...\n"
+      "Classifies each object file (PCD, PLY, OBJ, STL, OFF; meshes are sampled; folders are\n"
+      "searched recursively) with the pipeline of --config and plans its grasp. Prints one JSON\n"
+      "object per line:\n"
+      "  {\"file\":..,\"class\":\"bottle|plate|mug|unknown\",\"rejected\":..,\"margins\":{..},\n"
+      "   \"grasp\":{\"position\":[x,y,z],\"approach\":[..],\"closing\":[..],\"width\":w,\n"
+      "   \"score\":s,\"strategy\":..,\"feasible\":..},\"timings_ms\":{stage:t,..},\n"
+      "   \"warnings\":[..],\"points\":{\"input\":n,\"filtered\":m}}\n"
+      "(grasp is null when no strategy could plan one) or {\"file\":..,\"error\":..} for a file\n"
+      "that failed; the others are still processed and the exit status is then 1. Positions are\n"
+      "in the file's frame, in metres. Totals go to stderr, and a progress bar when there are\n"
+      "10 files or more, stderr is a terminal and stdout is not.\n"
+      "Options");
+  // clang-format off
+  visible.add_options()
+    ("help,h", "show this help")
+    ("config", po::value(&config_path),
+     "pipeline configuration (default: the shipped models/default/pipeline.yaml)")
+    ("model", po::value(&model), "model bundle folder (overrides the configuration's model:)")
+    ("up", po::value(&up)->default_value(up), "the file axis that points up: +X -X +Y -Y +Z -Z")
+    ("units", po::value(&units)->default_value(units), "file units: m, mm, cm or a factor to m")
+    ("points", po::value(&points)->default_value(points), "points sampled from a mesh file")
+    ("manifest", po::value(&manifest),
+     "take the files, up axes and units from a dataset manifest (TSV); adds \"expected\"")
+    ("format", po::value(&format)->default_value(format), "json (one object per line) or table")
+    ("quiet,q", po::bool_switch(&quiet), "no progress bar");
+  // clang-format on
+  po::options_description hidden;
+  hidden.add_options()("input", po::value(&inputs));
+  po::options_description all_options;
+  all_options.add(visible).add(hidden);
+  po::positional_options_description positional;
+  positional.add("input", -1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(argc, argv).options(all_options).positional(positional).run(),
+            vm);
+  if (vm.count("help")) {
+    std::cout << visible << std::endl;
+    return 0;
+  }
+  po::notify(vm);
+  if (format != "json" && format != "table")
+    throw ParameterError("--format must be json or table, got '" + format + "'");
+  if (points == 0 || points > kMaxPoints)
+    throw ParameterError("--points must be in [1, " + std::to_string(kMaxPoints) + "]");
+  if (inputs.empty() && manifest.empty())
+    throw ParameterError("no input files given (see --help)");
+  if (!inputs.empty() && !manifest.empty())
+    throw ParameterError("--manifest takes no FILE arguments");
+
+  pcl_grasp::io::LoadOptions load;
+  load.mesh_points = points;
+  load.scale_to_m = pcl_grasp::io::parseUnitScale(units);
+  pcl_grasp::io::validateLoadOptions(load);
+  // The up axis goes to the alignment rather than the loader, so that the grasp comes out in the
+  // file's own frame.
+  const Eigen::Vector3f up_axis = pcl_grasp::io::upAxisRotation(up).row(2).transpose();
+
+  pcl_grasp::PipelineConfig config =
+      pcl_grasp::loadPipelineConfig(config_path.empty() ? pcl_grasp::defaultConfigPath()
+                                                        : config_path);
+  if (!model.empty())
+    config.model_folder = fs::absolute(model).lexically_normal().string();
+  if (!vm["up"].defaulted())
+    config.alignment.up = up_axis;
+  pcl_grasp::Pipeline<pcl::PointXYZ> pipeline(config);
+
+  std::vector<Job> jobs;
+  if (!manifest.empty()) {
+    if (!vm["units"].defaulted() || !vm["up"].defaulted())
+      throw ParameterError("--units and --up come from the manifest with --manifest");
+    for (const auto& entry : pcl_grasp::readManifest(manifest))
+      jobs.push_back({entry.relative_path, entry.path, entry.scale_to_m,
+                      entry.rotation.row(2).transpose(), entry.label});
+  }
+  else
+    for (const auto& file : expandInputs(inputs))
+      jobs.push_back({file, file, load.scale_to_m, config.alignment.up, ""});
+  if (jobs.empty())
+    throw pcl_grasp::InputError("no object files found in the inputs given");
+  // The bar only when it cannot interleave with the results on the same terminal.
+  pcl_grasp_apps::ProgressBar progress(!quiet && jobs.size() >= kProgressMinFiles &&
+                                       isatty(STDERR_FILENO) && !isatty(STDOUT_FILENO));
+  if (format == "table")
+    printTableHeader(std::cout);
+
+  std::size_t ok = 0, failed = 0;
+  std::map<std::string, std::size_t> per_class;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const Job& job = jobs[i];
+    const std::string& file = job.name;
+    try {
+      load.scale_to_m = job.scale_to_m;
+      pcl_grasp::UprightAlignmentParameters alignment = config.alignment;
+      alignment.up = job.up;
+      pipeline.setAlignment(alignment);
+      const auto cloud = pcl_grasp::io::loadObject<pcl::PointXYZ>(job.path, load);
+      const pcl_grasp::PipelineResult result = pipeline.run(cloud);
+      std::cout << (format == "json" ? resultJson(job, result) : tableRow(file, result)) << '\n';
+      ++ok;
+      ++per_class[result.label];
+    }
+    catch (const std::exception& e) {
+      const std::string message = withoutPrefix(e.what(), job.path);
+      if (format == "json")
+        std::cout << "{\"file\":" << jsonString(file) << ",\"error\":" << jsonString(message)
+                  << "}\n";
+      else
+        std::cout << file << ": error: " << message << '\n';
+      std::cout.flush();
+      std::cerr << kApp << ": error: " << file << ": " << message << std::endl;
+      ++failed;
+    }
+    std::cout.flush();
+    progress.update("classify", i + 1, jobs.size());
+  }
+
+  std::cerr << kApp << ": " << jobs.size() << " files, " << ok << " ok, " << failed << " failed";
+  std::string classes;
+  for (const auto& entry : per_class)
+    classes += (classes.empty() ? "; " : ", ") + entry.first + " " + std::to_string(entry.second);
+  std::cerr << classes << std::endl;
+  if (!std::cout)
+    throw pcl_grasp::InputError("stdout: write failed");
+  return failed > 0 ? 1 : 0;
+}
+}  // namespace
+
+int
+main(int argc, char** argv)
+{
+  return pcl_grasp_apps::runApp(kApp, [&]() { return run(argc, argv); });
+}

@@ -1,0 +1,136 @@
+#pragma once
+
+#include <pcl_grasp/classifiers/model_bundle.h>
+#include <pcl_grasp/classifiers/one_vs_rest_svm.h>
+#include <pcl_grasp/features/signature_estimator.h>
+#include <pcl_grasp/filters/filter_stage.h>
+#include <pcl_grasp/filters/upright_alignment.h>
+#include <pcl_grasp/grasping/grasp_planner.h>
+#include <pcl_grasp/pipeline/pipeline_config.h>
+#include <pcl_grasp/pipeline/pipeline_result.h>
+
+#include <pcl/point_cloud.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pcl_grasp
+{
+/** The whole chain for one object cloud: filter stages -> UprightAlignment -> signature ->
+ * one-vs-rest classifier -> grasp planner, with the grasp mapped back to the input frame.
+ *
+ * The input is one segmented object in a frame whose up direction is the configuration's
+ * alignment.up (+Z by default). If the cloud's sensor_origin_ is not zero it is taken as the
+ * camera position in the input frame and given to the grasp estimators (in the aligned frame).
+ *
+ * \code
+ * auto pipeline = pcl_grasp::Pipeline<pcl::PointXYZ>(pcl_grasp::loadPipelineConfig(path));
+ * const pcl_grasp::PipelineResult result = pipeline.run(cloud);
+ * std::cout << result.label << " " << result.grasp.position.transpose() << "\n";
+ * \endcode
+ *
+ * Not thread-safe (the stages and estimators keep state): one Pipeline per thread. */
+template <typename PointT>
+class Pipeline
+{
+public:
+  using Ptr = std::shared_ptr<Pipeline<PointT>>;
+  using ConstPtr = std::shared_ptr<const Pipeline<PointT>>;
+  using PointCloud = pcl::PointCloud<PointT>;
+  using Stage = FilterStage<PointT>;
+
+  /** No filters, the default alignment and grasp plan, no signature and no classifier (run needs
+   * both). */
+  Pipeline();
+
+  /** Builds the stages by name, the signature and the grasp planner, and loads the bundle from
+   * config.model_folder (if not empty). Throws ConfigError "<source>: <key>: ..." for an unknown
+   * or invalid stage, signature or strategy; ModelError for a bundle that cannot be read or was
+   * trained on another signature. */
+  explicit Pipeline(const PipelineConfig& config);
+
+  /** Appended after the existing filters. Throws ParameterError for a null stage. */
+  void
+  addFilter(const typename Stage::Ptr& stage);
+  const std::vector<typename Stage::Ptr>&
+  getFilters() const
+  {
+    return filters_;
+  }
+
+  /** Throws ParameterError for a zero or non-finite up. */
+  void
+  setAlignment(const UprightAlignmentParameters& parameters);
+  const UprightAlignmentParameters&
+  getAlignment() const
+  {
+    return alignment_;
+  }
+
+  /** Throws ModelError if a classifier is set that was trained on another signature. */
+  void
+  setSignature(const SignatureEstimator::Ptr& signature);
+  const SignatureEstimator::Ptr&
+  getSignature() const
+  {
+    return signature_;
+  }
+
+  /** A loaded bundle; checkSignature against the signature (now, or when one is set later):
+   * ModelError if it was trained on another. */
+  void
+  setClassifier(ModelBundle bundle);
+  /** A bare classifier: only its feature count is checked against the signature (ModelError).
+   * Throws ModelError for a null or untrained one. */
+  void
+  setClassifier(const OneVsRestSvm::ConstPtr& svm);
+  const OneVsRestSvm::ConstPtr&
+  getClassifier() const
+  {
+    return svm_;
+  }
+
+  /** Replaces the classifier's own rejection_margin (nullopt: use the classifier's). Throws
+   * ParameterError for NaN or +inf. */
+  void
+  setRejectionMargin(const std::optional<double>& rejection_margin);
+
+  /** Throws ParameterError for a null planner. */
+  void
+  setGraspPlanner(const std::shared_ptr<GraspPlanner>& planner);
+  const std::shared_ptr<GraspPlanner>&
+  getGraspPlanner() const
+  {
+    return planner_;
+  }
+
+  /** Classifies the object and plans its grasp (see PipelineResult). Throws InputError for a null
+   * or empty cloud, a cloud a stage cannot process or that no points survive; ModelError if no
+   * signature or classifier is set or they do not match. A grasp that no strategy can give is
+   * not an error: has_grasp is false and warnings say why. */
+  PipelineResult
+  run(const typename PointCloud::ConstPtr& cloud);
+
+  static const char*
+  getClassName()
+  {
+    return "Pipeline";
+  }
+
+private:
+  void
+  checkClassifierMatchesSignature() const;
+
+  std::vector<typename Stage::Ptr> filters_;
+  UprightAlignmentParameters alignment_ = PipelineConfig::defaultAlignment();
+  SignatureEstimator::Ptr signature_;
+  OneVsRestSvm::ConstPtr svm_;
+  /** Set when the classifier came from a bundle: what checkSignature compares. */
+  std::optional<ModelBundle> bundle_info_;
+  std::optional<double> rejection_margin_;
+  std::shared_ptr<GraspPlanner> planner_;
+};
+
+}  // namespace pcl_grasp

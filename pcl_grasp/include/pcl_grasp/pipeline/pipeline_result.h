@@ -1,0 +1,47 @@
+#pragma once
+
+#include <pcl_grasp/grasping/grasp.h>
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pcl_grasp
+{
+/** What Pipeline::run found for one cloud. */
+struct PipelineResult
+{
+  /** One of classes, or "unknown" if rejected. */
+  std::string label;
+  /** The classifier's classes, the order of margins and probabilities. */
+  std::vector<std::string> classes;
+  std::vector<double> margins;
+  /** Empty unless the bundle was trained with probabilities. */
+  std::vector<double> probabilities;
+  bool rejected = false;
+  /** In the frame of the cloud given to run(). Meaningless if has_grasp is false. */
+  Grasp grasp;
+  /** False if every grasp strategy failed (warnings say why); the classification still holds. */
+  bool has_grasp = false;
+  /** Milliseconds per stage in run order: each filter by its name, then "alignment",
+   * "signature", "classifier", "grasp" and "total". */
+  std::vector<std::pair<std::string, double>> timings_ms;
+  /** Grasp fallbacks and other problems that did not stop the run, one sentence each. */
+  std::vector<std::string> warnings;
+  std::size_t input_points = 0;
+  /** Points after the filters (what the alignment, signature and grasp saw). */
+  std::size_t filtered_points = 0;
+
+  /** The time of a stage, or a negative value if there is none of that name. */
+  double
+  timing(const std::string& stage) const
+  {
+    for (const auto& entry : timings_ms)
+      if (entry.first == stage)
+        return entry.second;
+    return -1.0;
+  }
+};
+
+}  // namespace pcl_grasp

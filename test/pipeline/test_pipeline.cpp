@@ -1,0 +1,320 @@
+#include "pipeline_test_helpers.h"
+
+#include <pcl_grasp/errors.h>
+#include <pcl_grasp/filters/filter_stages.h>
+#include <pcl_grasp/pipeline/filter_stage_registry.h>
+#include <pcl_grasp/pipeline/pipeline.h>
+
+#include <pcl/common/transforms.h>
+#include <pcl/point_types.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <atomic>
+#include <string>
+
+using pcl_grasp::ConfigError;
+using pcl_grasp::ModelError;
+using pcl_grasp::Pipeline;
+using pcl_grasp::PipelineConfig;
+using pcl_grasp::PipelineResult;
+using pcl_grasp_test::TempDir;
+using XYZPipeline = Pipeline<pcl::PointXYZ>;
+
+namespace
+{
+/** A folder with the small bundle in model/ and the standard pipeline.yaml. */
+struct ConfiguredFolder
+{
+  TempDir dir;
+  ConfiguredFolder(const std::string& text = pcl_grasp_test::standardConfigText())
+  {
+    pcl_grasp_test::saveSmallBundle(dir.file("model"));
+    pcl_grasp_test::writeFile(dir.file("pipeline.yaml"), text);
+  }
+  PipelineConfig
+  config() const
+  {
+    return pcl_grasp::loadPipelineConfig(dir.file("pipeline.yaml"));
+  }
+};
+
+/** A configuration with no filters and the small classifier, for the frame tests: filters such as
+ * the voxel grid are not invariant under rotation of the input. */
+XYZPipeline
+bareInCodePipeline()
+{
+  XYZPipeline pipeline;
+  pipeline.setSignature(pcl_grasp::makeSignatureEstimator("ours"));
+  pipeline.setClassifier(pcl_grasp_test::smallClassifier());
+  return pipeline;
+}
+
+void
+expectSameResult(const PipelineResult& a, const PipelineResult& b)
+{
+  EXPECT_EQ(a.label, b.label);
+  EXPECT_EQ(a.classes, b.classes);
+  EXPECT_EQ(a.margins, b.margins);
+  EXPECT_EQ(a.rejected, b.rejected);
+  EXPECT_EQ(a.has_grasp, b.has_grasp);
+  EXPECT_EQ(a.grasp.strategy, b.grasp.strategy);
+  EXPECT_TRUE(a.grasp.position.isApprox(b.grasp.position, 1e-6f));
+  EXPECT_TRUE(a.grasp.frame.isApprox(b.grasp.frame, 1e-6f));
+  EXPECT_FLOAT_EQ(a.grasp.width, b.grasp.width);
+  EXPECT_EQ(a.filtered_points, b.filtered_points);
+  ASSERT_EQ(a.timings_ms.size(), b.timings_ms.size());
+  for (std::size_t i = 0; i < a.timings_ms.size(); ++i)
+    EXPECT_EQ(a.timings_ms[i].first, b.timings_ms[i].first);
+}
+}  // namespace
+
+TEST(Pipeline, YamlAndCodeGiveTheSameResult)
+{
+  ConfiguredFolder folder;
+  XYZPipeline from_yaml(folder.config());
+
+  XYZPipeline in_code;
+  in_code.addFilter(pcl_grasp::makeVoxelGridStage<pcl::PointXYZ>({0.003f, 1}));
+  in_code.addFilter(pcl_grasp::makeOutlierRemovalStage<pcl::PointXYZ>({10, 2.5}));
+  in_code.setSignature(pcl_grasp::makeSignatureEstimator("ours"));
+  in_code.setClassifier(pcl_grasp::loadBundle(folder.dir.file("model")));
+
+  for (const auto& mesh : {pcl_grasp_test::mugMesh(), pcl_grasp_test::bottleMesh()}) {
+    const auto cloud = pcl_grasp_test::sampleMesh(mesh, 3000, 7);
+    expectSameResult(from_yaml.run(cloud), in_code.run(cloud));
+  }
+}
+
+TEST(Pipeline, ClassifiesTrainedKinds)
+{
+  ConfiguredFolder folder;
+  XYZPipeline pipeline(folder.config());
+  EXPECT_EQ(pipeline.run(pcl_grasp_test::sampleMesh(pcl_grasp_test::mugMesh(), 2000, 3)).label,
+            "mug");
+  EXPECT_EQ(pipeline.run(pcl_grasp_test::sampleMesh(pcl_grasp_test::bottleMesh(), 2000, 3)).label,
+            "bottle");
+  EXPECT_EQ(pipeline.run(pcl_grasp_test::sampleMesh(pcl_grasp_test::bowlMesh(), 2000, 3)).label,
+            "plate");
+}
+
+TEST(Pipeline, TimingsListEveryStageInOrder)
+{
+  ConfiguredFolder folder;
+  XYZPipeline pipeline(folder.config());
+  const auto result = pipeline.run(pcl_grasp_test::sampleMesh(pcl_grasp_test::mugMesh()));
+  const std::vector<std::string> expected = {"voxel_grid", "outlier_removal", "alignment",
+                                             "signature",  "classifier",      "grasp",
+                                             "total"};
+  ASSERT_EQ(result.timings_ms.size(), expected.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(result.timings_ms[i].first, expected[i]);
+    EXPECT_GE(result.timings_ms[i].second, 0.0);
+    if (i + 1 < expected.size())
+      sum += result.timings_ms[i].second;
+  }
+  EXPECT_GE(result.timing("total"), sum * 0.999);
+  EXPECT_EQ(result.input_points, 2000u);
+  EXPECT_LT(result.filtered_points, result.input_points);
+}
+
+TEST(Pipeline, CustomStageNamedInTheConfigIsUsed)
+{
+  static std::atomic<int> calls{0};
+  // Drops every point above max_z, and counts its runs.
+  class LowerPart : public pcl_grasp::FilterStage<pcl::PointXYZ>
+  {
+  public:
+    LowerPart(std::string name, float max_z) : name_(std::move(name)), max_z_(max_z) {}
+    std::string
+    name() const override
+    {
+      return name_;
+    }
+    void
+    apply(const PointCloud::ConstPtr& input, PointCloud& output) override
+    {
+      ++calls;
+      PointCloud kept;
+      for (const auto& p : *input)
+        if (p.z <= max_z_)
+          kept.push_back(p);
+      output = kept;
+    }
+
+  private:
+    std::string name_;
+    float max_z_;
+  };
+  pcl_grasp::registerFilterStage<pcl::PointXYZ>(
+      "test_lower_part", [](const std::string& name, const YAML::Node& node) {
+        pcl_grasp::StageParameters p(node);
+        const float max_z = p.get("max_z", 1.f);
+        p.finish();
+        return std::make_shared<LowerPart>(name, max_z);
+      });
+
+  ConfiguredFolder folder("filters:\n"
+                          "  - type: test_lower_part\n"
+                          "    name: below_6cm\n"
+                          "    max_z: 0.06\n"
+                          "signature: ours\n"
+                          "model: model\n");
+  XYZPipeline pipeline(folder.config());
+  const auto cloud = pcl_grasp_test::sampleMesh(pcl_grasp_test::bottleMesh(), 2000, 5);
+  std::size_t below = 0;
+  for (const auto& p : *cloud)
+    below += p.z <= 0.06f ? 1 : 0;
+  const int before = calls;
+  const auto result = pipeline.run(cloud);
+  EXPECT_EQ(calls, before + 1);
+  EXPECT_EQ(result.filtered_points, below);
+  EXPECT_GE(result.timing("below_6cm"), 0.0);
+}
+
+TEST(Pipeline, UnknownStageInAHandBuiltConfigIsAConfigError)
+{
+  PipelineConfig config;
+  config.source = "hand.yaml";
+  config.filters.push_back({"no_such_stage", "mine", YAML::Node()});
+  try {
+    XYZPipeline pipeline(config);
+    FAIL() << "no ConfigError";
+  }
+  catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("hand.yaml: filters[0] (mine)"), std::string::npos) << message;
+    EXPECT_NE(message.find("'no_such_stage'"), std::string::npos) << message;
+    EXPECT_NE(message.find("voxel_grid"), std::string::npos) << message;
+  }
+}
+
+TEST(Pipeline, UnknownStageInAFileIsAConfigError)
+{
+  ConfiguredFolder folder("filters:\n  - type: median\nmodel: model\n");
+  EXPECT_THROW(folder.config(), ConfigError);
+}
+
+TEST(Pipeline, BundleOfAnotherSignatureIsAModelError)
+{
+  ConfiguredFolder folder;
+  pcl_grasp_test::saveSmallBundle(folder.dir.file("model"), "some other signature v1");
+  try {
+    XYZPipeline pipeline(folder.config());
+    FAIL() << "no ModelError";
+  }
+  catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("some other signature v1"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Pipeline, SwitchingToAnotherSignatureAfterTheBundleIsAModelError)
+{
+  ConfiguredFolder folder;
+  XYZPipeline pipeline(folder.config());
+  EXPECT_THROW(pipeline.setSignature(pcl_grasp::makeSignatureEstimator("esf")), ModelError);
+  EXPECT_EQ(pipeline.getSignature()->name(), "ours");
+}
+
+TEST(Pipeline, ClassifierOfAnotherSizeIsAModelError)
+{
+  XYZPipeline pipeline;
+  pipeline.setSignature(pcl_grasp::makeSignatureEstimator("esf"));
+  EXPECT_THROW(pipeline.setClassifier(pcl_grasp_test::smallClassifier()), ModelError);
+}
+
+TEST(Pipeline, RunWithoutClassifierIsAModelError)
+{
+  XYZPipeline pipeline;
+  pipeline.setSignature(pcl_grasp::makeSignatureEstimator("ours"));
+  EXPECT_THROW(pipeline.run(pcl_grasp_test::sampleMesh(pcl_grasp_test::mugMesh())), ModelError);
+}
+
+TEST(Pipeline, NullOrEmptyCloudIsAnInputError)
+{
+  auto pipeline = bareInCodePipeline();
+  EXPECT_THROW(pipeline.run(nullptr), pcl_grasp::InputError);
+  EXPECT_THROW(pipeline.run(std::make_shared<pcl_grasp_test::XYZCloud>()), pcl_grasp::InputError);
+}
+
+TEST(Pipeline, RejectionMarginOverrideRejects)
+{
+  auto pipeline = bareInCodePipeline();
+  const auto cloud = pcl_grasp_test::sampleMesh(pcl_grasp_test::mugMesh());
+  const auto accepted = pipeline.run(cloud);
+  EXPECT_FALSE(accepted.rejected);
+  pipeline.setRejectionMargin(100.0);
+  const auto rejected = pipeline.run(cloud);
+  EXPECT_TRUE(rejected.rejected);
+  EXPECT_EQ(rejected.label, "unknown");
+  EXPECT_EQ(rejected.margins, accepted.margins);
+}
+
+TEST(Pipeline, GraspComesBackInTheInputFrame)
+{
+  const auto cloud = pcl_grasp_test::sampleMesh(pcl_grasp_test::mugMesh(), 2000, 11);
+  const Eigen::Affine3f moved =
+      Eigen::Translation3f(0.4f, -0.25f, 0.7f) *
+      Eigen::AngleAxisf(0.9f, Eigen::Vector3f(1.f, 2.f, 0.5f).normalized());
+  auto moved_cloud = std::make_shared<pcl_grasp_test::XYZCloud>();
+  pcl::transformPointCloud(*cloud, *moved_cloud, moved);
+
+  auto upright = bareInCodePipeline();
+  auto tilted = bareInCodePipeline();
+  pcl_grasp::UprightAlignmentParameters alignment = upright.getAlignment();
+  alignment.up = moved.linear() * Eigen::Vector3f::UnitZ();
+  tilted.setAlignment(alignment);
+
+  const auto original = upright.run(cloud);
+  const auto transformed = tilted.run(moved_cloud);
+  ASSERT_TRUE(original.has_grasp);
+  ASSERT_TRUE(transformed.has_grasp);
+  EXPECT_EQ(transformed.label, original.label);
+  EXPECT_EQ(transformed.grasp.strategy, original.grasp.strategy);
+  EXPECT_LT((transformed.grasp.position - moved * original.grasp.position).norm(), 1e-3f);
+  EXPECT_GT(transformed.grasp.approach().dot(moved.linear() * original.grasp.approach()), 0.999f);
+  EXPECT_GT(std::abs(transformed.grasp.closing().dot(moved.linear() * original.grasp.closing())),
+            0.999f);
+  EXPECT_NEAR(transformed.grasp.width, original.grasp.width, 1e-3f);
+}
+
+TEST(Pipeline, GraspPositionIsOnTheInputObject)
+{
+  // The translation is undone: the grasp of an object far from the origin lies on it.
+  const auto cloud = pcl_grasp_test::sampleMesh(pcl_grasp_test::bottleMesh(), 2000, 2);
+  auto moved_cloud = std::make_shared<pcl_grasp_test::XYZCloud>();
+  pcl::transformPointCloud(*cloud, *moved_cloud,
+                           Eigen::Affine3f(Eigen::Translation3f(1.f, 2.f, 0.5f)));
+  auto pipeline = bareInCodePipeline();
+  const auto result = pipeline.run(moved_cloud);
+  ASSERT_TRUE(result.has_grasp);
+  const Eigen::Vector3f p = result.grasp.position;
+  EXPECT_NEAR(std::hypot(p.x() - 1.f, p.y() - 2.f), 0.f, 0.04f);
+  EXPECT_GT(p.z(), 0.5f);
+  EXPECT_LT(p.z(), 0.5f + 0.24f);
+}
+
+TEST(Pipeline, SensorOriginIsMappedIntoTheAlignedFrame)
+{
+  // bottle_side approaches from the sensor's side when the cloud has a sensor origin: the same
+  // bottle seen from +X and from -X (input frame) is approached from opposite sides.
+  auto pipeline = bareInCodePipeline();
+  pcl_grasp::GraspPlan plan = pcl_grasp::GraspPlan::defaults();
+  for (auto& entry : plan.strategies)
+    entry.second = {"bottle_side"};
+  pipeline.setGraspPlanner(std::make_shared<pcl_grasp::GraspPlanner>(plan));
+  auto cloud = pcl_grasp_test::sampleMesh(pcl_grasp_test::bottleMesh(), 2000, 4);
+  for (const float side : {1.f, -1.f}) {
+    auto seen = std::make_shared<pcl_grasp_test::XYZCloud>(*cloud);
+    const Eigen::Vector3f sensor(side * 0.8f, 0.3f, 0.3f);
+    seen->sensor_origin_.head<3>() = sensor;
+    const auto result = pipeline.run(seen);
+    ASSERT_TRUE(result.has_grasp);
+    const Eigen::Vector3f towards_object = result.grasp.position - sensor;
+    EXPECT_GT(result.grasp.approach().dot(towards_object.normalized()), 0.5f) << "side " << side;
+  }
+}
