@@ -6,4 +6,7 @@ if(pipeline_sources)
     SOURCES ${pipeline_sources}
     DEPENDS pcl_grasp_grasping pcl_grasp_classifiers pcl_grasp_features pcl_grasp_io
             pcl_grasp_filters pcl_grasp_core yaml-cpp)
+  # The source tree's models, the last place defaultConfigPath() looks (after an install's).
+  target_compile_definitions(pcl_grasp_pipeline PRIVATE
+    PCL_GRASP_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 endif()

@@ -247,10 +247,8 @@ checkSignatureName(const std::string& name, const std::string& source)
 std::string
 sourceTreeConfigPath()
 {
-  // This file is pcl_grasp/src/pipeline/pipeline_config.cpp; CMake compiles it by absolute path.
-  const fs::path here(__FILE__);
-  return (here.parent_path().parent_path().parent_path().parent_path() / "models" / "default" /
-          "pipeline.yaml")
+  // Set by CMake: __FILE__ is not reliable, ccache's base_dir makes it relative to the build dir.
+  return (fs::path(PCL_GRASP_SOURCE_MODELS_DIR) / "default" / "pipeline.yaml")
       .lexically_normal()
       .string();
 }

@@ -1,8 +1,13 @@
 // A user's program: links pcl_grasp::pcl_grasp from an install tree and chains stages of each module
-// with PCL: generate a mesh, write it, load it back (sampled, in mm with Y up), align it upright.
+// with PCL: generate a mesh, write it, load it back (sampled, in mm with Y up), align it upright;
+// then classify a generated mug with the installed default model (Classify finds the installed
+// models/default/pipeline.yaml next to the library, not in the source tree).
 #include <pcl_grasp/filters/upright_alignment.h>
 #include <pcl_grasp/io/object_loader.h>
 #include <pcl_grasp/io/ply_writer.h>
+#include <pcl_grasp/pipeline/classify.h>
+#include <pcl_grasp/pipeline/pipeline_config.h>
+#include <pcl_grasp/synthetic/household_objects.h>
 #include <pcl_grasp/synthetic/primitives.h>
 
 #include <pcl/common/common.h>
@@ -39,5 +44,15 @@ main()
   const bool ok = upright.size() == 2000 && std::abs(lo.z) < 1e-6f && std::abs(hi.z - 0.1f) < 1e-4f;
   std::cout << (ok ? "consumer: ok" : "consumer: wrong result") << " (" << upright.size()
             << " points, height " << hi.z - lo.z << " m)" << std::endl;
-  return ok ? 0 : 1;
+
+  const std::string mug_path = "consumer_mug.ply";
+  pcl_grasp::io::writePlyMesh(mug_path, pcl_grasp::synthetic::makeMug());
+  const std::string config = pcl_grasp::defaultConfigPath();
+  pcl_grasp::Classify classify(config);
+  classify.setPointCloud(mug_path, pcl_grasp::io::LoadOptions{});
+  const std::string label = classify.getObjectClass();
+  std::remove(mug_path.c_str());
+  const bool installed = config.find(INSTALL_PREFIX) == 0;
+  std::cout << "consumer: mug classified as " << label << " with " << config << std::endl;
+  return ok && installed && label == "mug" ? 0 : 1;
 }
