@@ -4,43 +4,25 @@
 #include <pcl_grasp/features/shape_signature_estimator.h>
 #include <pcl_grasp/features/signature_estimator.h>
 #include <pcl_grasp/features/vfh_signature_estimator.h>
+#include <pcl_grasp/named_registry.h>
 
-#include <map>
-#include <mutex>
 #include <utility>
 
 namespace pcl_grasp
 {
 namespace
 {
-struct Registry
-{
-  std::mutex mutex;
-  std::map<std::string, SignatureFactory> factories;
-};
-
 // Built on first use, so that a registration from another library's static initialiser cannot
 // run before the map exists.
-Registry&
+NamedRegistry<SignatureFactory>&
 registry()
 {
-  static Registry instance;
-  static std::once_flag built_ins;
-  std::call_once(built_ins, []() {
-    instance.factories["ours"] = []() { return std::make_shared<ShapeSignatureEstimator>(); };
-    instance.factories["esf"] = []() { return std::make_shared<EsfSignatureEstimator>(); };
-    instance.factories["vfh"] = []() { return std::make_shared<VfhSignatureEstimator>(); };
+  static NamedRegistry<SignatureFactory> instance({
+      {"ours", []() { return std::make_shared<ShapeSignatureEstimator>(); }},
+      {"esf", []() { return std::make_shared<EsfSignatureEstimator>(); }},
+      {"vfh", []() { return std::make_shared<VfhSignatureEstimator>(); }},
   });
   return instance;
-}
-
-std::string
-knownNames(const std::map<std::string, SignatureFactory>& factories)
-{
-  std::string joined;
-  for (const auto& entry : factories)
-    joined += (joined.empty() ? "" : ", ") + entry.first;
-  return joined;
 }
 }  // namespace
 
@@ -54,21 +36,13 @@ registerSignatureEstimator(const std::string& name, SignatureFactory factory)
                          "\" contains '+', which joins names in a concatenation");
   if (!factory)
     throw ParameterError("registerSignatureEstimator: no factory given for \"" + name + "\"");
-  Registry& r = registry();
-  std::lock_guard<std::mutex> lock(r.mutex);
-  r.factories[name] = std::move(factory);
+  registry().add(name, std::move(factory));
 }
 
 std::vector<std::string>
 signatureEstimatorNames()
 {
-  Registry& r = registry();
-  std::lock_guard<std::mutex> lock(r.mutex);
-  std::vector<std::string> names;
-  names.reserve(r.factories.size());
-  for (const auto& entry : r.factories)
-    names.push_back(entry.first);
-  return names;
+  return registry().names();
 }
 
 SignatureEstimator::Ptr
@@ -84,19 +58,14 @@ makeSignatureEstimator(const std::string& name)
   }
 
   std::vector<SignatureFactory> factories;
-  {
-    Registry& r = registry();
-    std::lock_guard<std::mutex> lock(r.mutex);
-    for (const auto& part : parts) {
-      const auto found = r.factories.find(part);
-      if (found == r.factories.end())
-        throw ParameterError(
-            (part.empty() ? "empty signature name in \"" + name + "\""
-                          : "unknown signature \"" + part + "\"" +
-                                (parts.size() > 1 ? " in \"" + name + "\"" : "")) +
-            "; known: " + knownNames(r.factories));
-      factories.push_back(found->second);
-    }
+  for (const auto& part : parts) {
+    SignatureFactory factory = registry().find(part);
+    if (!factory)
+      throw ParameterError((part.empty() ? "empty signature name in \"" + name + "\""
+                                         : "unknown signature \"" + part + "\"" +
+                                               (parts.size() > 1 ? " in \"" + name + "\"" : "")) +
+                           "; known: " + registry().joinedNames());
+    factories.push_back(std::move(factory));
   }
   // Factories run outside the lock: one may itself call the registry.
   std::vector<SignatureEstimator::Ptr> estimators;

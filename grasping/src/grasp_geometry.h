@@ -116,5 +116,61 @@ checkOpening(Grasp& grasp, const GripperModel& gripper, const std::string& what)
   }
 }
 
+/** ParameterError "<class_name>: bar_half_height_fraction (<value>) must lie in (0, 10]". */
+inline void
+checkBarHalfHeightFraction(const std::string& class_name, float fraction)
+{
+  if (!(fraction > 0.f && fraction <= 10.f))
+    throw ParameterError(class_name + ": bar_half_height_fraction (" + text(fraction) +
+                         ") must lie in (0, 10]");
+}
+
+/** The finite points of the request's cloud (see finitePoints: at least Estimation::kMinPoints),
+ * after running a handle estimation (a pcl::Histogram<1> feature) on the cloud into value; an
+ * InputError the estimation throws comes out prefixed with the estimator's name. */
+template <typename Estimation>
+std::vector<Eigen::Vector3f>
+runHandleEstimation(Estimation& estimation, const GraspRequest& request,
+                    const std::string& estimator, pcl::PointCloud<pcl::Histogram<1>>& value)
+{
+  std::vector<Eigen::Vector3f> points = finitePoints(request, estimator, Estimation::kMinPoints);
+  estimation.setInputCloud(request.cloud);
+  try {
+    estimation.compute(value);
+  }
+  catch (const InputError& error) {
+    throw InputError(estimator + ": " + error.what());
+  }
+  return points;
+}
+
+/** The grasp of a handle's bar: at handleBarPoint of the request's points at handle_indices, in
+ * the frame frame_at(position) returns (which may throw), as wide as the handle along the closing
+ * axis, scored score if the gripper opens that wide and 0 otherwise. */
+template <typename FrameAt>
+Grasp
+handleBarGrasp(const GraspRequest& request, const std::string& estimator,
+               const pcl::Indices& handle_indices, float half_height, const FrameAt& frame_at,
+               float score)
+{
+  std::vector<Eigen::Vector3f> handle;
+  handle.reserve(handle_indices.size());
+  for (const auto index : handle_indices)
+    handle.push_back((*request.cloud)[index].getVector3fMap());
+
+  Grasp grasp;
+  grasp.strategy = estimator;
+  grasp.object_class = request.object_class;
+  grasp.position = handleBarPoint(handle, half_height);
+  grasp.frame = frame_at(grasp.position);
+  const auto [lo, hi] = extentAlong(handle, grasp.closing());
+  grasp.width = hi - lo;
+  grasp.score = score;
+  checkOpening(grasp, request.gripper, "the handle");
+  if (!grasp.feasible)
+    grasp.score = 0.f;
+  return grasp;
+}
+
 }  // namespace grasp_detail
 }  // namespace pcl_grasp

@@ -18,9 +18,7 @@ MugHandleGrasp::MugHandleGrasp(const Parameters& parameters) : parameters_(param
   if (!(parameters.min_handle_fraction >= 0.f && parameters.min_handle_fraction <= 1.f))
     throw ParameterError("MugHandleGrasp: min_handle_fraction (" +
                          text(parameters.min_handle_fraction) + ") must lie in [0, 1]");
-  if (!(parameters.bar_half_height_fraction > 0.f && parameters.bar_half_height_fraction <= 10.f))
-    throw ParameterError("MugHandleGrasp: bar_half_height_fraction (" +
-                         text(parameters.bar_half_height_fraction) + ") must lie in (0, 10]");
+  grasp_detail::checkBarHalfHeightFraction("MugHandleGrasp", parameters.bar_half_height_fraction);
 }
 
 Grasp
@@ -28,17 +26,9 @@ MugHandleGrasp::estimate(const GraspRequest& request)
 {
   using namespace grasp_detail;
   const std::string estimator = name();
-  const std::vector<Eigen::Vector3f> points =
-      finitePoints(request, estimator, Estimation::kMinPoints);
-
-  estimation_.setInputCloud(request.cloud);
   pcl::PointCloud<pcl::Histogram<1>> value;
-  try {
-    estimation_.compute(value);
-  }
-  catch (const InputError& error) {
-    throw InputError(estimator + ": " + error.what());
-  }
+  const std::vector<Eigen::Vector3f> points =
+      runHandleEstimation(estimation_, request, estimator, value);
   const pcl::Indices& indices = estimation_.getHandleIndices();
   const std::size_t needed = std::max<std::size_t>(
       static_cast<std::size_t>(parameters_.min_handle_points),
@@ -48,30 +38,18 @@ MugHandleGrasp::estimate(const GraspRequest& request)
                      " points outside the cylinder's shell, fewer than " + std::to_string(needed) +
                      ")");
 
-  std::vector<Eigen::Vector3f> handle;
-  handle.reserve(indices.size());
-  for (const auto index : indices)
-    handle.push_back((*request.cloud)[index].getVector3fMap());
-
   const float radius = static_cast<float>(estimation_.getRadius());
-  Grasp grasp;
-  grasp.strategy = estimator;
-  grasp.object_class = request.object_class;
-  grasp.position = handleBarPoint(handle, parameters_.bar_half_height_fraction * radius);
-  const Eigen::Vector3f axis_point = estimation_.getAxisPoint().cast<float>();
-  Eigen::Vector3f approach = horizontal(axis_point - grasp.position);
-  if (approach.isZero())
-    approach = horizontal(-estimation_.getSymmetryDirection().cast<float>());
-  if (approach.isZero())
-    throw InputError(estimator + ": the handle lies on the cylinder's axis");
-  grasp.frame = horizontalFrame(approach);
-  const auto [lo, hi] = extentAlong(handle, grasp.closing());
-  grasp.width = hi - lo;
-  grasp.score = value[0].histogram[0];
-  checkOpening(grasp, request.gripper, "the handle");
-  if (!grasp.feasible)
-    grasp.score = 0.f;
-  return grasp;
+  auto frame_at = [&](const Eigen::Vector3f& position) {
+    const Eigen::Vector3f axis_point = estimation_.getAxisPoint().cast<float>();
+    Eigen::Vector3f approach = horizontal(axis_point - position);
+    if (approach.isZero())
+      approach = horizontal(-estimation_.getSymmetryDirection().cast<float>());
+    if (approach.isZero())
+      throw InputError(estimator + ": the handle lies on the cylinder's axis");
+    return horizontalFrame(approach);
+  };
+  return handleBarGrasp(request, estimator, indices, parameters_.bar_half_height_fraction * radius,
+                        frame_at, value[0].histogram[0]);
 }
 
 }  // namespace pcl_grasp

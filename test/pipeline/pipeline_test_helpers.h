@@ -2,6 +2,7 @@
 // Shared by the pipeline tests: generated objects, a small classifier trained on their "ours"
 // signatures, and a bundle folder with a pipeline.yaml next to it.
 
+#include "cloud_fixtures.h"
 #include "test_support.h"
 
 #include <pcl_grasp/classifiers/feature_table.h>
@@ -20,17 +21,11 @@
 
 namespace pcl_grasp_test
 {
-using XYZCloud = pcl::PointCloud<pcl::PointXYZ>;
-
+/** The pipeline tests' default: 2000 points (sample() from cloud_fixtures.h). */
 inline XYZCloud::Ptr
 sampleMesh(const pcl_grasp::TriangleMesh& mesh, std::size_t n = 2000, std::uint32_t seed = 1)
 {
-  pcl_grasp::MeshSampler sampler;
-  sampler.setInputMesh(std::make_shared<pcl_grasp::TriangleMesh>(mesh));
-  sampler.setParameters({n, seed});
-  auto cloud = std::make_shared<XYZCloud>();
-  sampler.sample(*cloud);
-  return cloud;
+  return sample(mesh, n, seed);
 }
 
 inline pcl_grasp::TriangleMesh

@@ -1,5 +1,6 @@
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/filters/filter_stages.h>
+#include <pcl_grasp/named_registry.h>
 #include <pcl_grasp/pipeline/filter_stage_registry.h>
 
 #include <pcl/point_types.h>
@@ -47,10 +48,10 @@ builtInFilterStages()
 }
 
 template <typename PointT>
-std::map<std::string, FilterStageFactory<PointT>>&
+NamedRegistry<FilterStageFactory<PointT>>&
 filterStageRegistry()
 {
-  static std::map<std::string, FilterStageFactory<PointT>> registry = builtInFilterStages<PointT>();
+  static NamedRegistry<FilterStageFactory<PointT>> registry(builtInFilterStages<PointT>());
   return registry;
 }
 
@@ -98,29 +99,25 @@ registerFilterStage(const std::string& type, FilterStageFactory<PointT> factory)
     throw ParameterError("registerFilterStage: empty type name");
   if (!factory)
     throw ParameterError("registerFilterStage: null factory for '" + type + "'");
-  filterStageRegistry<PointT>()[type] = std::move(factory);
+  filterStageRegistry<PointT>().add(type, std::move(factory));
 }
 
 template <typename PointT>
 std::vector<std::string>
 filterStageNames()
 {
-  std::vector<std::string> names;
-  for (const auto& entry : filterStageRegistry<PointT>())
-    names.push_back(entry.first);
-  return names;
+  return filterStageRegistry<PointT>().names();
 }
 
 template <typename PointT>
 typename FilterStage<PointT>::Ptr
 makeFilterStage(const std::string& type, const std::string& name, const YAML::Node& parameters)
 {
-  const auto& registry = filterStageRegistry<PointT>();
-  const auto found = registry.find(type);
-  if (found == registry.end())
+  const auto factory = filterStageRegistry<PointT>().find(type);
+  if (!factory)
     throw ConfigError("unknown filter stage type '" + type + "' (registered: " +
-                      joined(filterStageNames<PointT>()) + ")");
-  auto stage = found->second(name, parameters);
+                      filterStageRegistry<PointT>().joinedNames() + ")");
+  auto stage = factory(name, parameters);
   if (!stage)
     throw ConfigError("the factory of filter stage type '" + type + "' returned no stage");
   return stage;

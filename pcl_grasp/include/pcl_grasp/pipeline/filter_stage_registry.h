@@ -24,7 +24,7 @@ using FilterStageFactory =
 /** Adds (or replaces) a filter stage type for one point type, so that a pipeline configuration can
  * name it under `filters: - type: <type>`. Built in for pcl::PointXYZ, pcl::PointXYZRGB and
  * pcl::PointNormal: "crop_box", "voxel_grid", "outlier_removal". Throws ParameterError for an
- * empty type or a null factory. Not thread-safe against concurrent pipeline construction. */
+ * empty type or a null factory. Safe to call from several threads. */
 template <typename PointT>
 void
 registerFilterStage(const std::string& type, FilterStageFactory<PointT> factory);
