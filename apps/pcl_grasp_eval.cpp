@@ -3,6 +3,7 @@
 #include "app_main.h"
 #include "json.h"
 #include "progress_bar.h"
+#include "view_options.h"
 
 #include <pcl_grasp/classifiers/dataset_split.h>
 #include <pcl_grasp/classifiers/dataset_views.h>
@@ -229,19 +230,6 @@ main(int argc, char** argv)
         "rejected as unknown)")(
         "rejection-margin", po::value(&rejection_margin)->default_value(rejection_margin),
         "rejection threshold used with --other")(
-        "points", po::value(&view_parameters.full_points)->default_value(view_parameters.full_points),
-        "points of a full view")(
-        "partial-views",
-        po::value(&view_parameters.partial_views)->default_value(view_parameters.partial_views),
-        "partial views per object")(
-        "view-seed", po::value(&view_parameters.seed)->default_value(view_parameters.seed),
-        "seed of the views")(
-        "voxel-leaf", po::value(&preprocessing.voxel_leaf_m)->default_value(0.f),
-        "VoxelGrid leaf (m) applied to every view before the signature; 0: off")(
-        "outlier-k", po::value(&preprocessing.outlier_mean_k)->default_value(0),
-        "StatisticalOutlierRemoval neighbours applied to every view; 0: off")(
-        "outlier-std", po::value(&preprocessing.outlier_stddev)->default_value(2.0),
-        "StatisticalOutlierRemoval standard-deviation multiplier")(
         "synthetic", po::value(&synthetic_per_kind)->default_value(0),
         "add this many generated objects of each household kind to every training side (never "
         "tested)")(
@@ -252,6 +240,7 @@ main(int argc, char** argv)
         "json", po::value(&json_path), "write every result as JSON to this file")(
         "markdown,o", po::value(&markdown_path), "write the Markdown report here, not to stdout")(
         "quiet,q", po::bool_switch(&quiet), "no progress bars");
+    pcl_grasp_apps::addViewOptions(options, view_parameters, preprocessing);
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, options), vm);
     if (vm.count("help")) {

@@ -2,6 +2,7 @@
 // manifest, choosing C, gamma and degree by k-fold cross-validation over dup groups.
 #include "app_main.h"
 #include "progress_bar.h"
+#include "view_options.h"
 
 #include <pcl_grasp/classifiers/dataset_split.h>
 #include <pcl_grasp/classifiers/dataset_views.h>
@@ -48,20 +49,6 @@ main(int argc, char** argv)
         "kernel", po::value(&kernel_name)->default_value("quadratic"), "linear, quadratic or rbf")(
         "views", po::value(&views_text)->default_value("full,partial"),
         "training views: full, partial or both")(
-        "points", po::value(&view_parameters.full_points)->default_value(view_parameters.full_points),
-        "points of a full view")(
-        "partial-views",
-        po::value(&view_parameters.partial_views)->default_value(view_parameters.partial_views),
-        "partial views per object")(
-        "view-seed", po::value(&view_parameters.seed)->default_value(view_parameters.seed),
-        "seed of the views")(
-        "voxel-leaf", po::value(&preprocessing.voxel_leaf_m)->default_value(0.f),
-        "VoxelGrid leaf (m) applied to every view before the signature; 0: off (use the "
-        "pipeline's filter settings)")(
-        "outlier-k", po::value(&preprocessing.outlier_mean_k)->default_value(0),
-        "StatisticalOutlierRemoval neighbours applied to every view; 0: off")(
-        "outlier-std", po::value(&preprocessing.outlier_stddev)->default_value(2.0),
-        "StatisticalOutlierRemoval standard-deviation multiplier")(
         "folds", po::value(&folds)->default_value(folds), "k of the cross-validation")(
         "seed", po::value(&seed)->default_value(seed), "seed of the folds")(
         "no-grid", po::bool_switch(&no_grid), "train with --C, --gamma, --degree as given")(
@@ -77,6 +64,7 @@ main(int argc, char** argv)
         po::value(&parameters.rejection_margin)->default_value(parameters.rejection_margin),
         "predict 'unknown' when every margin is below this (-inf: never)")(
         "quiet,q", po::bool_switch(&quiet), "no progress bar");
+    pcl_grasp_apps::addViewOptions(options, view_parameters, preprocessing);
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, options), vm);
     if (vm.count("help")) {

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <pcl_grasp/classifiers/feature_table.h>
+#include <pcl_grasp/classifiers/object_views.h>
+
+#include <boost/program_options.hpp>
+
+namespace pcl_grasp_apps
+{
+/** The options that say how training and evaluation views are made and filtered (shared by
+ * pcl_grasp_train and pcl_grasp_eval, so that a model and its evaluation use the same words).
+ * The defaults shown are the values the structs hold when this is called. */
+inline void
+addViewOptions(boost::program_options::options_description& options,
+               pcl_grasp::ViewProtocolParameters& views, pcl_grasp::ViewPreprocessing& filters)
+{
+  namespace po = boost::program_options;
+  options.add_options()(
+      "points", po::value(&views.full_points)->default_value(views.full_points),
+      "points of a full view")(
+      "partial-views", po::value(&views.partial_views)->default_value(views.partial_views),
+      "partial views per object")(
+      "view-seed", po::value(&views.seed)->default_value(views.seed), "seed of the views")(
+      "voxel-leaf", po::value(&filters.voxel_leaf_m)->default_value(filters.voxel_leaf_m),
+      "VoxelGrid leaf (m) applied to every view before the signature; 0: off (use the "
+      "pipeline's filter settings)")(
+      "outlier-k", po::value(&filters.outlier_mean_k)->default_value(filters.outlier_mean_k),
+      "StatisticalOutlierRemoval neighbours applied to every view; 0: off")(
+      "outlier-std", po::value(&filters.outlier_stddev)->default_value(filters.outlier_stddev),
+      "StatisticalOutlierRemoval standard-deviation multiplier");
+}
+
+}  // namespace pcl_grasp_apps
