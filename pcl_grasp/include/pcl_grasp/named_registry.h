@@ -10,6 +10,16 @@
 
 namespace pcl_grasp
 {
+/** "a, b, c": names for an error message that lists the valid ones. */
+inline std::string
+joinNames(const std::vector<std::string>& names)
+{
+  std::string joined;
+  for (const auto& name : names)
+    joined += (joined.empty() ? "" : ", ") + name;
+  return joined;
+}
+
 /** Factories by name, safe to use from several threads. Factory must be default-constructible and
  * test false when empty (a std::function). Callers check names and build their own messages. */
 template <typename Factory>
@@ -44,10 +54,7 @@ public:
   std::string
   joinedNames() const
   {
-    std::string joined;
-    for (const auto& name : names())
-      joined += (joined.empty() ? "" : ", ") + name;
-    return joined;
+    return joinNames(names());
   }
 
   /** A copy of the factory (so that it can run outside the lock); empty if name is unknown. */

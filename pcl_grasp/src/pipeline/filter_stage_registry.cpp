@@ -56,15 +56,6 @@ filterStageRegistry()
 }
 
 std::string
-joined(const std::vector<std::string>& names)
-{
-  std::string text;
-  for (const auto& name : names)
-    text += (text.empty() ? "" : ", ") + name;
-  return text;
-}
-
-std::string
 describe(const YAML::Node& node)
 {
   if (node.IsScalar())
@@ -218,7 +209,7 @@ StageParameters::finish() const
       std::vector<std::string> known = read_;
       std::sort(known.begin(), known.end());
       known.erase(std::unique(known.begin(), known.end()), known.end());
-      throw ConfigError("unknown key '" + key + "' (known: " + joined(known) + ")");
+      throw ConfigError("unknown key '" + key + "' (known: " + joinNames(known) + ")");
     }
   }
 }

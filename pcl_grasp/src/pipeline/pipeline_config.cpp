@@ -1,4 +1,5 @@
 #include <pcl_grasp/errors.h>
+#include <pcl_grasp/named_registry.h>
 #include <pcl_grasp/features/signature_estimator.h>
 #include <pcl_grasp/pipeline/filter_stage_registry.h>
 #include <pcl_grasp/pipeline/pipeline_config.h>
@@ -34,15 +35,6 @@ namespace
 {
 namespace fs = std::filesystem;
 using pipeline_detail::configMessage;
-
-std::string
-joined(const std::vector<std::string>& names)
-{
-  std::string text;
-  for (const auto& name : names)
-    text += (text.empty() ? "" : ", ") + name;
-  return text;
-}
 
 /** Runs read(parameters) over the map at key, turning its errors into "<source>: <key>.<...>". */
 template <typename Read>
@@ -144,7 +136,7 @@ readFilters(const YAML::Node& node, const std::string& source)
     std::vector<std::string> known;
     if (!filterTypeKnown(entry.type, known))
       throw ConfigError(source + ": " + key + ".type: unknown filter stage '" + entry.type +
-                        "' (registered: " + joined(known) + ")");
+                        "' (registered: " + joinNames(known) + ")");
     const std::string described = key + " (" + entry.name + ")";
     try {
       checkFilterStage(entry);
@@ -199,7 +191,7 @@ readGraspPlan(const YAML::Node& node, const std::string& source)
         for (const auto& name : names)
           if (std::find(known.begin(), known.end(), name) == known.end())
             throw ConfigError(key + ": unknown grasp estimator '" + name + "' (registered: " +
-                              joined(known) + ")");
+                              joinNames(known) + ")");
         plan.strategies[object_class] = names;
       }
     }
@@ -238,7 +230,7 @@ checkSignatureName(const std::string& name, const std::string& source)
     any = true;
     if (std::find(known.begin(), known.end(), part) == known.end())
       throw ConfigError(source + ": signature: unknown signature '" + part + "' (registered: " +
-                        joined(known) + ")");
+                        joinNames(known) + ")");
   }
   if (!any)
     throw ConfigError(source + ": signature: empty name");
