@@ -20,8 +20,10 @@ isCorrect(const std::string& truth, const std::string& predicted,
   return known ? predicted == truth : predicted == kUnknownLabel;
 }
 
+}  // namespace
+
 std::vector<std::size_t>
-complement(const std::vector<std::size_t>& all, const std::vector<std::size_t>& removed)
+complementOf(const std::vector<std::size_t>& all, const std::vector<std::size_t>& removed)
 {
   const std::unordered_set<std::size_t> skip(removed.begin(), removed.end());
   std::vector<std::size_t> kept;
@@ -30,8 +32,6 @@ complement(const std::vector<std::size_t>& all, const std::vector<std::size_t>& 
       kept.push_back(index);
   return kept;
 }
-
-}  // namespace
 
 EvaluationAccumulator::EvaluationAccumulator(const std::vector<std::string>& classes)
   : classes_(classes), per_class_(classes.size()), confusion_(classes)
@@ -123,7 +123,7 @@ evaluateFolds(const FeatureTable& train_table, const FeatureTable& test_table,
     throw ParameterError("evaluateFolds: no folds");
   EvaluationAccumulator accumulator(classes);
   for (const auto& fold : folds)
-    accumulator.addSplit(train_table, complement(all_objects, fold), test_table, fold, parameters);
+    accumulator.addSplit(train_table, complementOf(all_objects, fold), test_table, fold, parameters);
   return accumulator.result();
 }
 

@@ -71,18 +71,6 @@ pickValues(const std::vector<T>& values, const std::vector<std::size_t>& indices
   return picked;
 }
 
-std::vector<std::size_t>
-allBut(std::size_t n, const std::vector<std::size_t>& removed)
-{
-  std::vector<bool> skip(n, false);
-  for (const auto r : removed)
-    skip[r] = true;
-  std::vector<std::size_t> kept;
-  for (std::size_t i = 0; i < n; ++i)
-    if (!skip[i])
-      kept.push_back(i);
-  return kept;
-}
 
 /** Test-object sets of one pass of the split. */
 std::vector<std::vector<std::size_t>>
@@ -150,6 +138,8 @@ runExperiment(const ExperimentData& data, const ExperimentSpec& spec,
   const auto labels = manifestLabels(data.entries);
   const auto groups = manifestGroups(data.entries);
 
+  std::vector<std::size_t> dataset_objects(data.entries.size());
+  std::iota(dataset_objects.begin(), dataset_objects.end(), std::size_t{0});
   std::vector<std::vector<std::vector<std::size_t>>> all_folds;
   for (std::size_t r = 0; r < repeats; ++r)
     all_folds.push_back(outerFolds(spec, data.entries, spec.seed + static_cast<unsigned>(r)));
@@ -162,7 +152,7 @@ runExperiment(const ExperimentData& data, const ExperimentSpec& spec,
     EvaluationAccumulator pass(spec.classes);
     for (const auto& test_objects : all_folds[r]) {
       const std::vector<std::size_t> tested_side_objects =
-          allBut(data.entries.size(), test_objects);
+          complementOf(dataset_objects, test_objects);
       std::vector<std::size_t> train_objects = tested_side_objects;
       train_objects.insert(train_objects.end(), extra_objects.begin(), extra_objects.end());
       SvmParameters parameters = spec.parameters;

@@ -78,6 +78,10 @@ evaluateFolds(const FeatureTable& train_table, const FeatureTable& test_table,
               const std::vector<std::vector<std::size_t>>& folds,
               const std::vector<std::string>& classes, const SvmParameters& parameters);
 
+/** The indices of all that are not in removed, in all's order: a fold's training side. */
+std::vector<std::size_t>
+complementOf(const std::vector<std::size_t>& all, const std::vector<std::size_t>& removed);
+
 /** The hyper-parameter grid of a kernel: C for all, gamma for quadratic and rbf (as multiples of
  * 1 / number of features), degree for quadratic. */
 struct ParameterGrid
