@@ -33,8 +33,10 @@ complementOf(const std::vector<std::size_t>& all, const std::vector<std::size_t>
   return kept;
 }
 
-EvaluationAccumulator::EvaluationAccumulator(const std::vector<std::string>& classes)
-  : classes_(classes), per_class_(classes.size()), confusion_(classes)
+EvaluationAccumulator::EvaluationAccumulator(const std::vector<std::string>& classes,
+                                             bool training_error)
+  : classes_(classes), training_error_(training_error), per_class_(classes.size()),
+    confusion_(classes)
 {}
 
 void
@@ -50,7 +52,7 @@ EvaluationAccumulator::addSplit(const FeatureTable& train_table,
     throw InputError("evaluateSplit: no training rows");
   OneVsRestSvm svm;
   svm.train(train.rows, train.labels, classes_, parameters);
-  for (std::size_t i = 0; i < train.rows.size(); ++i) {
+  for (std::size_t i = 0; training_error_ && i < train.rows.size(); ++i) {
     const auto margins = svm.decisionValues(train.rows[i]);
     for (std::size_t c = 0; c < classes_.size(); ++c)
       per_class_[c].addTrain(train.labels[i] == classes_[c], margins[c]);
@@ -157,11 +159,15 @@ gridSearch(const FeatureTable& table, const std::vector<std::size_t>& objects,
         points.push_back(p);
       }
 
+  if (inner_folds.empty())
+    throw ParameterError("evaluateFolds: no folds");
   SvmParameters best = base;
   double best_score = -1.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const EvaluationResult result =
-        evaluateFolds(table, table, objects, inner_folds, classes, points[i]);
+    EvaluationAccumulator accumulator(classes, /*training_error=*/false);
+    for (const auto& fold : inner_folds)
+      accumulator.addSplit(table, complementOf(objects, fold), table, fold, points[i]);
+    const EvaluationResult result = accumulator.result();
     // Mean over objects, so that an object with many views does not outweigh one with few.
     if (result.object_accuracy > best_score) {
       best_score = result.object_accuracy;

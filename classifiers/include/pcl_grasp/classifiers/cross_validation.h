@@ -39,7 +39,11 @@ struct EvaluationResult
 class EvaluationAccumulator
 {
 public:
-  explicit EvaluationAccumulator(const std::vector<std::string>& classes);
+  /** training_error = false skips the margins of the training rows (the Table 2 training error
+   * stays 0): a grid search needs only the test outcomes, and those predictions cost as much as
+   * the tests'. */
+  explicit EvaluationAccumulator(const std::vector<std::string>& classes,
+                                 bool training_error = true);
 
   /** Trains on train_table's rows of train_objects, tests on test_table's rows of test_objects. */
   void
@@ -56,6 +60,7 @@ public:
 
 private:
   std::vector<std::string> classes_;
+  bool training_error_;
   std::vector<BinaryMetricsAccumulator> per_class_;
   ConfusionMatrix confusion_;
   std::vector<RowOutcome> outcomes_;
