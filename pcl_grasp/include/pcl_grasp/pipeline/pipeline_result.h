@@ -2,6 +2,11 @@
 
 #include <pcl_grasp/grasping/grasp.h>
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Geometry>
+
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -32,6 +37,12 @@ struct PipelineResult
   std::size_t input_points = 0;
   /** Points after the filters (what the alignment, signature and grasp saw). */
   std::size_t filtered_points = 0;
+  /** Maps the frame of the cloud given to run() to the aligned frame the signature and the grasp
+   * estimators work in (+Z up, base on z = 0; see UprightAlignment). */
+  Eigen::Affine3f input_to_aligned = Eigen::Affine3f::Identity();
+  /** The filtered cloud in the aligned frame: what the signature and the grasp estimators saw
+   * (for drawing and debugging; shared, not copied). */
+  pcl::PointCloud<pcl::PointXYZ>::ConstPtr aligned_cloud;
 
   /** The time of a stage, or a negative value if there is none of that name. */
   double

@@ -238,6 +238,8 @@ Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud)
   else
     aligned_xyz->sensor_origin_.setZero();
   aligned_xyz->sensor_orientation_ = Eigen::Quaternionf::Identity();
+  result.input_to_aligned = input_to_aligned;
+  result.aligned_cloud = aligned_xyz;
   result.timings_ms.emplace_back("alignment", millisecondsSince(start));
 
   start = Clock::now();

@@ -1,0 +1,165 @@
+#pragma once
+
+#include <pcl_grasp/grasping/grasp.h>
+#include <pcl_grasp/grasping/gripper_model.h>
+#include <pcl_grasp/triangle_mesh.h>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pcl_grasp
+{
+/** One named test of a grasp against the true mesh: its value, and whether it passed.
+ * Reported-only checks (stability) always have passed = true. */
+struct GraspCheck
+{
+  std::string name;  ///< "collision", "contact", "width", "antipodal" or "stability"
+  bool passed = false;
+  /** The measured quantity, in unit (e.g. penetration depth, contact offset, width, the worse
+   * contact's angle to the closing direction, distance to the centre of mass). */
+  double value = 0.0;
+  std::string unit;  ///< "m" or "deg"
+  /** One short sentence saying why it failed (empty when it passed). */
+  std::string detail;
+};
+
+/** What GraspQuality found for one grasp. */
+struct GraspVerdict
+{
+  /** Always the five checks, in the order collision, contact, width, antipodal, stability. */
+  std::vector<GraspCheck> checks;
+  /** collision, contact, width and antipodal all passed. */
+  bool success = false;
+  /** Where each finger's closing path first meets the mesh, and the mesh's outward normal there
+   * (index 0: the finger on the -closing side, which moves along +closing). Meaningful only where
+   * has_contact is true. */
+  std::array<Eigen::Vector3f, 2> contacts{Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()};
+  std::array<Eigen::Vector3f, 2> normals{Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()};
+  std::array<bool, 2> has_contact{false, false};
+
+  /** The check of that name; ParameterError for an unknown name. */
+  const GraspCheck&
+  check(const std::string& name) const;
+
+  /** Names of the failed pass/fail checks, in check order (empty on success). */
+  std::vector<std::string>
+  failedChecks() const;
+};
+
+/** Checks a parallel-jaw grasp against the object's true mesh (the ground truth, not the cloud
+ * the grasp was computed from), in the spirit of GPD's antipodal labelling.
+ *
+ * The gripper in the grasp frame (origin at grasp.position, x = approach, y = closing,
+ * z = axis): the fingertips end fingertip_reach beyond the gripping point along the approach, so
+ * each finger is the box x in [fingertip_reach - finger_depth, fingertip_reach],
+ * |z| <= finger_width / 2, finger_thickness thick along y; the palm is the box behind the
+ * fingers' roots, palm_depth along x, palm_width along y, palm_thickness along z. Before closing,
+ * the fingers stand open at pre_grasp_opening = min(max_opening, grasp.width +
+ * opening_clearance) between their pads.
+ *
+ * Checks:
+ * - collision: the fingers (open) and the palm, swept along the approach from the pre-grasp pose
+ *   (finger_depth + approach_margin back along the approach) to the grasp, meet no triangle of
+ *   the mesh. value: the deepest penetration along the approach (0 when clear).
+ * - contact: each finger's pad, closing from the open position towards the gripping point, meets
+ *   the mesh before the two pads meet. value: the larger distance of a contact from the pad's
+ *   centre line (m).
+ * - width: the distance between the two contacts along the closing direction is at most
+ *   max_opening. value: that distance (m).
+ * - antipodal: each contact's outward normal lies within the friction cone (half-angle
+ *   atan(friction_coefficient)) about the direction opposite to its finger's motion. value: the
+ *   larger of the two angles (deg).
+ * - stability (reported only): the distance of the closing line through the contacts (through
+ *   the gripping point when a contact is missing) from the mesh's centre of mass (volume centroid
+ *   for a closed mesh, area centroid otherwise). value: m.
+ *
+ * \code
+ * pcl_grasp::GraspQuality quality;
+ * quality.setMesh(mesh);              // metres, the same frame as the grasp
+ * quality.setGripper(pcl_grasp::GripperModel{});
+ * const pcl_grasp::GraspVerdict verdict = quality.evaluate(grasp);
+ * if (!verdict.success) std::cout << verdict.failedChecks().front() << "\n";
+ * \endcode */
+class GraspQuality
+{
+public:
+  using Ptr = std::shared_ptr<GraspQuality>;
+  using ConstPtr = std::shared_ptr<const GraspQuality>;
+
+  struct Parameters
+  {
+    /** Coulomb friction coefficient at the pads, > 0; 0.5 as GPD. */
+    float friction_coefficient = 0.5f;
+    /** How far beyond the finger depth the pre-grasp pose stands back along the approach, m,
+     * >= 0. */
+    float approach_margin = 0.02f;
+    /** Added to the grasp's width to open the fingers before closing, m, >= 0 (each finger
+     * stands off by half of it). */
+    float opening_clearance = 0.01f;
+    /** How far the fingertips reach beyond the gripping point along the approach, m, in
+     * [0, finger_depth). */
+    float fingertip_reach = 0.01f;
+    /** Finger extent along the closing direction, m, > 0. */
+    float finger_thickness = 0.01f;
+    /** Palm extent along the grasp axis, m, > 0. */
+    float palm_thickness = 0.04f;
+    /** Penetrations up to this depth are taken as touching, not colliding, m, >= 0 (meshes and
+     * width estimates are not exact). */
+    float collision_tolerance = 0.001f;
+  };
+
+  GraspQuality();
+  /** Throws ParameterError naming the field out of range. */
+  explicit GraspQuality(const Parameters& parameters);
+
+  /** Throws ParameterError naming the field out of range. */
+  void
+  setParameters(const Parameters& parameters);
+  const Parameters&
+  getParameters() const
+  {
+    return parameters_;
+  }
+
+  /** Throws ParameterError naming the field out of range (GripperModel::validate). */
+  void
+  setGripper(const GripperModel& gripper);
+  const GripperModel&
+  getGripper() const
+  {
+    return gripper_;
+  }
+
+  /** The ground truth, copied; builds what evaluate needs. Throws InputError for an empty mesh,
+   * non-finite vertices or out-of-range indices. */
+  void
+  setMesh(const TriangleMesh& mesh);
+
+  /** The mesh's centre of mass (see stability). InputError if no mesh is set. */
+  Eigen::Vector3f
+  getCentreOfMass() const;
+
+  /** InputError if no mesh is set or the grasp's position or frame is not finite or the frame not
+   * orthonormal. A grasp with feasible = false is still checked. */
+  GraspVerdict
+  evaluate(const Grasp& grasp) const;
+
+  static const char*
+  getClassName()
+  {
+    return "GraspQuality";
+  }
+
+private:
+  struct MeshData;
+
+  Parameters parameters_;
+  GripperModel gripper_;
+  std::shared_ptr<const MeshData> mesh_;
+};
+
+}  // namespace pcl_grasp
