@@ -1,6 +1,6 @@
 # Core: errors, mesh and point types, file readers and writers, synthetic objects, dataset manifest.
 file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER core_sources EXCLUDE REGEX ".*/src/(object_loader|pipeline)/.*")
+list(FILTER core_sources EXCLUDE REGEX ".*/src/(object_loader|pipeline|render)/.*")
 pcl_grasp_add_module(core SOURCES ${core_sources}
   DEPENDS ${PCL_LIBRARIES} Eigen3::Eigen Boost::boost)
 target_include_directories(pcl_grasp_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
