@@ -51,7 +51,8 @@ struct GraspVerdict
 };
 
 /** Checks a parallel-jaw grasp against the object's true mesh (the ground truth, not the cloud
- * the grasp was computed from), in the spirit of GPD's antipodal labelling.
+ * the grasp was computed from), in the spirit of GPD's antipodal labelling. docs/grasp_quality.md
+ * has a sketch and the reasoning.
  *
  * The gripper in the grasp frame (origin at grasp.position, x = approach, y = closing,
  * z = axis): the fingertips end fingertip_reach beyond the gripping point along the approach, so
@@ -64,18 +65,30 @@ struct GraspVerdict
  * Checks:
  * - collision: the fingers (open) and the palm, swept along the approach from the pre-grasp pose
  *   (finger_depth + approach_margin back along the approach) to the grasp, meet no triangle of
- *   the mesh. value: the deepest penetration along the approach (0 when clear).
- * - contact: each finger's pad, closing from the open position towards the gripping point, meets
- *   the mesh before the two pads meet. value: the larger distance of a contact from the pad's
- *   centre line (m).
+ *   the mesh. value: the deepest penetration along the approach (0 when clear): over the three
+ *   swept boxes, how far behind the part's front face (at the grasp pose) the mesh inside the
+ *   box reaches. A triangle counts only where it lies more than collision_tolerance inside the
+ *   box's four faces parallel to the approach (so pads may touch the surface they close on), and
+ *   the check passes when value <= collision_tolerance. For a closed mesh a box no triangle
+ *   enters is tested for lying wholly inside (ray parity); then value is its swept length.
+ * - contact: each finger's pad (finger_depth along x by finger_width along z), closing from its
+ *   open position to the centre plane y = 0, meets the mesh. The closing starts from the opening
+ *   the grasp asks for, grasp.width + opening_clearance, even where that exceeds max_opening
+ *   (the fingers collide then, and width reports the object's width). The contact is the first
+ *   point met (exact: the triangles are clipped to the pad's closing box); of points met within
+ *   a hair of first, the one nearest the closing line through the gripping point. value: the
+ *   larger distance of a contact from that line (m; 0 with no contact).
  * - width: the distance between the two contacts along the closing direction is at most
- *   max_opening. value: that distance (m).
+ *   max_opening. value: that distance (m). Fails (value 0) when a contact is missing.
  * - antipodal: each contact's outward normal lies within the friction cone (half-angle
  *   atan(friction_coefficient)) about the direction opposite to its finger's motion. value: the
- *   larger of the two angles (deg).
+ *   larger of the two angles (deg; of the one contact found, or 0). Fails when a contact is
+ *   missing. The normal is the mean of the normals of the triangles through the contact, each
+ *   turned to face its finger (the mesh's winding is not trusted) and weighted by |n . closing|:
+ *   a tessellated curved surface gives its smooth normal, a face edge-on adds nothing.
  * - stability (reported only): the distance of the closing line through the contacts (through
  *   the gripping point when a contact is missing) from the mesh's centre of mass (volume centroid
- *   for a closed mesh, area centroid otherwise). value: m.
+ *   for a closed, consistently wound mesh of non-zero volume, area centroid otherwise). value: m.
  *
  * \code
  * pcl_grasp::GraspQuality quality;
@@ -101,14 +114,14 @@ public:
      * stands off by half of it). */
     float opening_clearance = 0.01f;
     /** How far the fingertips reach beyond the gripping point along the approach, m, in
-     * [0, finger_depth). */
+     * [0, finger_depth) (the gripper's; setParameters and setGripper both check it). */
     float fingertip_reach = 0.01f;
     /** Finger extent along the closing direction, m, > 0. */
     float finger_thickness = 0.01f;
     /** Palm extent along the grasp axis, m, > 0. */
     float palm_thickness = 0.04f;
-    /** Penetrations up to this depth are taken as touching, not colliding, m, >= 0 (meshes and
-     * width estimates are not exact). */
+    /** Penetrations up to this depth are taken as touching, not colliding, m, >= 0 and below
+     * half the thinnest gripper part (meshes and width estimates are not exact). */
     float collision_tolerance = 0.001f;
   };
 
@@ -134,8 +147,9 @@ public:
     return gripper_;
   }
 
-  /** The ground truth, copied; builds what evaluate needs. Throws InputError for an empty mesh,
-   * non-finite vertices or out-of-range indices. */
+  /** The ground truth, copied; builds what evaluate needs (a bounding-volume tree, the centre of
+   * mass). Throws InputError for an empty mesh, non-finite vertices or out-of-range indices, and
+   * then keeps the mesh set before. */
   void
   setMesh(const TriangleMesh& mesh);
 
@@ -143,8 +157,9 @@ public:
   Eigen::Vector3f
   getCentreOfMass() const;
 
-  /** InputError if no mesh is set or the grasp's position or frame is not finite or the frame not
-   * orthonormal. A grasp with feasible = false is still checked. */
+  /** InputError if no mesh is set, the grasp's position or frame is not finite, the frame not
+   * orthonormal (within 1e-3) or the width negative or not finite. A grasp with feasible = false
+   * is still checked. Thread-safe: evaluate only reads. */
   GraspVerdict
   evaluate(const Grasp& grasp) const;
 
