@@ -96,10 +96,13 @@ projectSlice(const std::vector<Eigen::Vector3d>& points, double z_end, double th
   centroid /= static_cast<double>(slice.size());
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
   double max_distance = 0.0;
-  for (const auto& q : slice) {
-    const Eigen::Vector2d d = q - centroid;
+  // Each point's distance from the centroid, computed once for the loops below.
+  std::vector<double> distances(slice.size());
+  for (std::size_t i = 0; i < slice.size(); ++i) {
+    const Eigen::Vector2d d = slice[i] - centroid;
     covariance += d * d.transpose();
-    max_distance = std::max(max_distance, d.norm());
+    distances[i] = d.norm();
+    max_distance = std::max(max_distance, distances[i]);
   }
   covariance /= static_cast<double>(slice.size());
   if (!(max_distance > 1e-9 * object_size))
@@ -119,8 +122,7 @@ projectSlice(const std::vector<Eigen::Vector3d>& points, double z_end, double th
   // Sectors start at the farthest point's direction, so that the sampling turns with the object.
   std::size_t farthest = 0;
   for (std::size_t i = 1; i < slice.size(); ++i)
-    if (fartherThan((slice[i] - centroid).norm(), slice[i],
-                    (slice[farthest] - centroid).norm(), slice[farthest]))
+    if (fartherThan(distances[i], slice[i], distances[farthest], slice[farthest]))
       farthest = i;
   const Eigen::Vector2d start = slice[farthest] - centroid;
   const double start_angle = std::atan2(start.y(), start.x());
@@ -131,7 +133,7 @@ projectSlice(const std::vector<Eigen::Vector3d>& points, double z_end, double th
   std::vector<double> chosen_distance(sectors, 0.0);
   for (std::size_t i = 0; i < slice.size(); ++i) {
     const Eigen::Vector2d d = slice[i] - centroid;
-    const double distance = d.norm();
+    const double distance = distances[i];
     if (distance == 0.0)
       continue;
     double angle = std::atan2(d.y(), d.x()) - start_angle + 0.5 * sector_width;

@@ -1,5 +1,7 @@
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/features/cylinder_handle_estimation.h>
+// For cylinder_handle_detail, the fit's exact-arithmetic shortcuts.
+#include <pcl_grasp/features/impl/cylinder_handle_estimation.hpp>
 #include <pcl_grasp/filters/filter_stages.h>
 #include <pcl_grasp/filters/mesh_sampler.h>
 #include <pcl_grasp/filters/upright_alignment.h>
@@ -347,4 +349,137 @@ TEST(CylinderHandleEstimation, ValuesOnGeneratedObjects)
     if (kind == "mug")
       EXPECT_GT(value, 0.8f);
   }
+}
+
+TEST(CylinderHandleEstimation, InlineHypotIsStdHypotBitForBit)
+{
+  std::mt19937_64 engine(11);
+  std::uniform_real_distribution<double> coordinate(-0.2, 0.2);
+  std::uniform_int_distribution<int> exponent(-600, 600);
+  for (int i = 0; i < 200000; ++i) {
+    double x = coordinate(engine), y = coordinate(engine);
+    if (i % 4 == 1)
+      y *= 1e-9;
+    if (i % 4 == 2) {
+      x = std::ldexp(x, exponent(engine));
+      y = std::ldexp(y, exponent(engine));
+    }
+    if (i % 4 == 3)
+      y = x * (1.0 + 1e-12 * coordinate(engine));
+    ASSERT_EQ(pcl_grasp::cylinder_handle_detail::hypot(x, y), std::hypot(x, y)) << x << " " << y;
+  }
+  for (const double x : {0.0, -0.0, 1e-320, 0.04})
+    for (const double y : {0.0, -0.0, 1e-320, -0.04})
+      EXPECT_EQ(pcl_grasp::cylinder_handle_detail::hypot(x, y), std::hypot(x, y));
+}
+
+TEST(CylinderHandleEstimation, RadialErrorSumIsThePlainLoop)
+{
+  std::mt19937_64 engine(12);
+  std::normal_distribution<double> noise(0.0, 0.001);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
+  for (const std::size_t n : {1u, 2u, 7u, 300u, 301u}) {
+    std::vector<Eigen::Vector2d> points;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = angle(engine);
+      points.emplace_back(0.04 * std::cos(t) + noise(engine), 0.04 * std::sin(t) + noise(engine));
+    }
+    points.back() = Eigen::Vector2d(0.0, points.back().y());  // one exactly on the mirror line
+    for (const double centre_y : {-0.01, 0.0, 0.0037, points.front().y()}) {
+      double expected = 0.0;
+      for (const auto& p : points) {
+        const double e = std::hypot(p.x(), p.y() - centre_y) - 0.041;
+        expected += e * e;
+      }
+      EXPECT_EQ(pcl_grasp::cylinder_handle_detail::radialErrorSum(points, centre_y, 0.041),
+                expected);
+    }
+  }
+}
+
+TEST(CylinderHandleEstimation, IntersectConvexIsPlainSutherlandHodgman)
+{
+  using pcl_grasp::cylinder_handle_detail::convexHull2D;
+  using pcl_grasp::cylinder_handle_detail::cross;
+  // The textbook loop, as the symmetry search first had it.
+  const auto plain = [](const std::vector<Eigen::Vector2d>& subject,
+                        const std::vector<Eigen::Vector2d>& clip) {
+    std::vector<Eigen::Vector2d> output = subject, input;
+    for (std::size_t e = 0, m = clip.size(); e < m && !output.empty(); ++e) {
+      input.swap(output);
+      output.clear();
+      for (std::size_t i = 0, n = input.size(); i < n; ++i) {
+        const Eigen::Vector2d& p = input[i];
+        const Eigen::Vector2d& q = input[(i + 1) % n];
+        const double sp = cross(clip[e], clip[(e + 1) % m], p);
+        const double sq = cross(clip[e], clip[(e + 1) % m], q);
+        if (sp >= 0.0)
+          output.push_back(p);
+        if ((sp >= 0.0) != (sq >= 0.0))
+          output.push_back(p + (q - p) * (sp / (sp - sq)));
+      }
+    }
+    return output;
+  };
+  std::mt19937_64 engine(13);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Eigen::Vector2d> a, b;
+    for (int i = 0; i < 5 + trial % 60; ++i) {
+      a.emplace_back(coordinate(engine), coordinate(engine));
+      b.emplace_back(coordinate(engine) + 0.3, coordinate(engine));
+    }
+    a = convexHull2D(a);
+    b = convexHull2D(b);
+    const auto expected = plain(a, b);
+    const auto result = pcl_grasp::cylinder_handle_detail::intersectConvex(a, b);
+    ASSERT_EQ(result.size(), expected.size());
+    for (std::size_t i = 0; i < result.size(); ++i)
+      ASSERT_EQ(result[i], expected[i]);
+  }
+}
+
+TEST(CylinderHandleEstimation, AnotherEstimatorOnTheSamePointsGetsTheSameResult)
+{
+  const Cloud::Ptr mug = sampleMug(0.7f);
+  Estimation first, second;
+  const float value = computeValue(first, mug);
+  EXPECT_EQ(computeValue(second, mug), value);
+  EXPECT_EQ(second.getHandleIndices(), first.getHandleIndices());
+  EXPECT_EQ(second.getAxisPoint(), first.getAxisPoint());
+  EXPECT_EQ(second.getRadius(), first.getRadius());
+  EXPECT_EQ(second.getSymmetryAngle(), first.getSymmetryAngle());
+  EXPECT_EQ(second.getSymmetryDirection(), first.getSymmetryDirection());
+  EXPECT_EQ(second.getHandleCentroid(), first.getHandleCentroid());
+  EXPECT_EQ(second.getAsymmetry(), first.getAsymmetry());
+}
+
+TEST(CylinderHandleEstimation, OtherPointsOrParametersAreFittedAfresh)
+{
+  const Cloud::Ptr mug = sampleMug(0.7f);
+  Estimation first;
+  computeValue(first, mug);
+
+  // An inner point (not a hull vertex, so the fit stays) moved onto a handle point: one more
+  // handle point.
+  auto moved = std::make_shared<Cloud>(*mug);
+  const auto inner = std::find_if(moved->begin(), moved->end(), [](const pcl::PointXYZ& p) {
+    return horizontalDistance(p) < 0.5 * kMugRadius;
+  });
+  ASSERT_NE(inner, moved->end());
+  ASSERT_FALSE(first.getHandleIndices().empty());
+  *inner = (*mug)[first.getHandleIndices().front()];
+  Estimation second;
+  computeValue(second, mug);
+  computeValue(second, moved);
+  EXPECT_EQ(second.getHandleIndices().size(), first.getHandleIndices().size() + 1);
+
+  // A wider shell leaves fewer points outside it.
+  Estimation wider;
+  Estimation::Parameters parameters;
+  parameters.shell_width_fraction = 0.5;
+  wider.setParameters(parameters);
+  computeValue(first, mug);
+  computeValue(wider, mug);
+  EXPECT_LT(wider.getHandleIndices().size(), first.getHandleIndices().size());
 }

@@ -41,6 +41,12 @@ namespace pcl_grasp
  * Everything is relative to the fitted radius, so the value is scale-free; it does not depend on
  * the point order, and only through sampling noise on the density.
  *
+ * The result is a function of the finite points, their indices and the parameters only, so each
+ * thread keeps its last one, and the next other estimator given the same points and parameters
+ * (the pipeline's mug grasp after the signature) copies it once instead of fitting again; an
+ * estimator repeating its own fit (a benchmark loop) fits again. That keeps a copy of the last
+ * points (28 bytes each with their index) per thread.
+ *
  * Degenerate input: fewer than kMinPoints finite points, or a top view without area (all points
  * identical, on one vertical line or plane) is an InputError. Coplanar points whose top view has an
  * area (a flat horizontal object) are valid (with fit_on_3d_hull the fit then uses all points, as
@@ -101,25 +107,25 @@ public:
   /** The following are valid after compute(), in the input frame. */
 
   /** A point of the cylinder's axis, at the lowest z of the points. */
-  const Eigen::Vector3d& getAxisPoint() const { return axis_point_; }
+  const Eigen::Vector3d& getAxisPoint() const { return result_.axis_point; }
   /** The axis direction: +Z (the feature assumes an upright object). */
-  const Eigen::Vector3d& getAxisDirection() const { return axis_direction_; }
+  const Eigen::Vector3d& getAxisDirection() const { return result_.axis_direction; }
   /** Radius of the fitted cylinder (input units). */
-  double getRadius() const { return radius_; }
+  double getRadius() const { return result_.radius; }
   /** Rotation about +Z (rad, counter-clockwise, in [0, pi)) that brought the top view's mirror
    * line onto the Y axis; the mirror line's direction in the input frame is (sin, cos, 0) of it. */
-  double getSymmetryAngle() const { return symmetry_angle_; }
+  double getSymmetryAngle() const { return result_.symmetry_angle; }
   /** Unit direction of the mirror line in the input frame, pointing towards the handle side (the
    * side holding the handle centroid; (sin, cos, 0) of the symmetry angle if there is no handle). */
-  const Eigen::Vector3d& getSymmetryDirection() const { return symmetry_direction_; }
+  const Eigen::Vector3d& getSymmetryDirection() const { return result_.symmetry_direction; }
   /** Asymmetry of the top view at the symmetry angle, in [0, 1]: 0 is a perfect mirror image. */
-  double getAsymmetry() const { return asymmetry_; }
+  double getAsymmetry() const { return result_.asymmetry; }
   /** Indices into the input cloud of the points outside the shell (respects setIndices). */
-  const pcl::Indices& getHandleIndices() const { return handle_indices_; }
+  const pcl::Indices& getHandleIndices() const { return result_.handle_indices; }
   /** Handle points / finite points, in [0, 1]. */
-  double getRatio() const { return ratio_; }
+  double getRatio() const { return result_.ratio; }
   /** Mean of the handle points; the axis point if there are none. */
-  const Eigen::Vector3d& getHandleCentroid() const { return handle_centroid_; }
+  const Eigen::Vector3d& getHandleCentroid() const { return result_.handle_centroid; }
 
 protected:
   void computeFeature(PointCloudOut& output) override;
@@ -138,21 +144,34 @@ private:
   std::vector<Eigen::Vector2d> topViewPolygon(const std::vector<Eigen::Vector3d>& vertices) const;
   /** Best mirror-line direction angle (from +X) of the polygon, in [0, pi). */
   double mirrorLineAngle(const std::vector<Eigen::Vector2d>& polygon,
-                         const Eigen::Vector2d& centroid, double& asymmetry) const;
+                         const Eigen::Vector2d& centroid, double& asymmetry);
   /** Centre offset along Y minimising the RMS radial error of the points for a fixed radius. */
   static double
   fitCentreY(const std::vector<Eigen::Vector2d>& points, double radius, double y_min, double y_max);
+  /** computeFromPoints() without the per-thread reuse of the last result. */
+  void fit(const std::vector<Eigen::Vector3d>& points, const pcl::Indices& point_indices);
+
+  /** Everything compute() gives, so that it can be kept and reused as a whole. */
+  struct Result
+  {
+    Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();
+    Eigen::Vector3d axis_direction = Eigen::Vector3d::UnitZ();
+    double radius = 0.0;
+    double symmetry_angle = 0.0;
+    Eigen::Vector3d symmetry_direction = Eigen::Vector3d::UnitY();
+    double asymmetry = 0.0;
+    pcl::Indices handle_indices;
+    double ratio = 0.0;
+    Eigen::Vector3d handle_centroid = Eigen::Vector3d::Zero();
+    float value = 0.f;
+  };
 
   Parameters parameters_;
-  Eigen::Vector3d axis_point_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d axis_direction_ = Eigen::Vector3d::UnitZ();
-  double radius_ = 0.0;
-  double symmetry_angle_ = 0.0;
-  Eigen::Vector3d symmetry_direction_ = Eigen::Vector3d::UnitY();
-  double asymmetry_ = 0.0;
-  pcl::Indices handle_indices_;
-  double ratio_ = 0.0;
-  Eigen::Vector3d handle_centroid_ = Eigen::Vector3d::Zero();
+  Result result_;
+
+  // Reused between calls: the symmetry search clips about a hundred polygons.
+  std::vector<Eigen::Vector2d> mirrored_, clipped_, clip_scratch_;
+  std::vector<double> clip_sides_;
 };
 
 }  // namespace pcl_grasp

@@ -7,8 +7,13 @@
 
 #include <Eigen/Eigenvalues>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -166,30 +171,152 @@ simplifyConvex(const std::vector<Eigen::Vector2d>& polygon, double tolerance)
   return kept.size() >= 3 ? kept : polygon;
 }
 
+/** Intersection of two counter-clockwise convex polygons (Sutherland-Hodgman), in output; input
+ * and sides are scratch space, so that the symmetry search's hundred clips allocate nothing. */
+inline void
+intersectConvex(const std::vector<Eigen::Vector2d>& subject,
+                const std::vector<Eigen::Vector2d>& clip, std::vector<Eigen::Vector2d>& output,
+                std::vector<Eigen::Vector2d>& input, std::vector<double>& sides)
+{
+  output.assign(subject.begin(), subject.end());
+  for (std::size_t e = 0, m = clip.size(); e < m && !output.empty(); ++e) {
+    const Eigen::Vector2d& a = clip[e];
+    const Eigen::Vector2d& b = clip[(e + 1) % m];
+    const std::size_t n = output.size();
+    sides.resize(n);
+    bool all_inside = true;
+    std::size_t v = 0;
+#if defined(__SSE2__)
+    // cross(a, b, p) for two vertices at a time, the same operations on each lane.
+    const __m128d ax = _mm_set1_pd(a.x()), ay = _mm_set1_pd(a.y());
+    const __m128d ex = _mm_set1_pd(b.x() - a.x()), ey = _mm_set1_pd(b.y() - a.y());
+    __m128d negative = _mm_setzero_pd();
+    for (; v + 2 <= n; v += 2) {
+      const __m128d p0 = _mm_loadu_pd(output[v].data());
+      const __m128d p1 = _mm_loadu_pd(output[v + 1].data());
+      const __m128d px = _mm_unpacklo_pd(p0, p1), py = _mm_unpackhi_pd(p0, p1);
+      const __m128d side = _mm_sub_pd(_mm_mul_pd(ex, _mm_sub_pd(py, ay)),
+                                      _mm_mul_pd(ey, _mm_sub_pd(px, ax)));
+      _mm_storeu_pd(&sides[v], side);
+      negative = _mm_or_pd(negative, _mm_cmpnge_pd(side, _mm_setzero_pd()));
+    }
+    all_inside = _mm_movemask_pd(negative) == 0;
+#endif
+    for (; v < n; ++v) {
+      sides[v] = cross(a, b, output[v]);
+      all_inside = all_inside && sides[v] >= 0.0;
+    }
+    // The loop below would copy every vertex unchanged.
+    if (all_inside)
+      continue;
+    input.swap(output);
+    // Each vertex gives at most two.
+    output.resize(2 * n);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d& p = input[i];
+      const std::size_t next = i + 1 < n ? i + 1 : 0;
+      const double sp = sides[i];
+      const double sq = sides[next];
+      if (sp >= 0.0)
+        output[k++] = p;
+      if ((sp >= 0.0) != (sq >= 0.0))
+        output[k++] = p + (input[next] - p) * (sp / (sp - sq));
+    }
+    output.resize(k);
+  }
+}
+
 /** Intersection of two counter-clockwise convex polygons (Sutherland-Hodgman). */
 inline std::vector<Eigen::Vector2d>
 intersectConvex(const std::vector<Eigen::Vector2d>& subject,
                 const std::vector<Eigen::Vector2d>& clip)
 {
-  std::vector<Eigen::Vector2d> output = subject;
-  std::vector<Eigen::Vector2d> input;
-  for (std::size_t e = 0, m = clip.size(); e < m && !output.empty(); ++e) {
-    const Eigen::Vector2d& a = clip[e];
-    const Eigen::Vector2d& b = clip[(e + 1) % m];
-    input.swap(output);
-    output.clear();
-    for (std::size_t i = 0, n = input.size(); i < n; ++i) {
-      const Eigen::Vector2d& p = input[i];
-      const Eigen::Vector2d& q = input[(i + 1) % n];
-      const double sp = cross(a, b, p);
-      const double sq = cross(a, b, q);
-      if (sp >= 0.0)
-        output.push_back(p);
-      if ((sp >= 0.0) != (sq >= 0.0))
-        output.push_back(p + (q - p) * (sp / (sp - sq)));
-    }
-  }
+  std::vector<Eigen::Vector2d> output, input;
+  std::vector<double> sides;
+  intersectConvex(subject, clip, output, input, sides);
   return output;
+}
+
+/** std::hypot as glibc computes it on x86-64 (its kernel without FMA, glibc 2.35 and later), but
+ * inline: the symmetry fit calls it about a hundred times per outline vertex. The same operations
+ * in the same order give the same bits; the uncommon cases (huge, tiny or very unequal values)
+ * go to std::hypot itself. */
+inline double
+hypot(double x, double y)
+{
+  double ax = std::abs(x), ay = std::abs(y);
+  if (ax < ay)
+    std::swap(ax, ay);
+  if (!(ax <= 0x1p+511) || !(ay >= 0x1p-511) || ay <= ax * 0x1p-54)
+    return std::hypot(x, y);
+  const double h = std::sqrt(ax * ax + ay * ay);
+  double t1, t2;
+  if (h <= 2.0 * ay) {
+    const double delta = h - ay;
+    t1 = ax * (2.0 * delta - ax);
+    t2 = (delta - 2.0 * (ax - ay)) * delta;
+  }
+  else {
+    const double delta = h - ax;
+    t1 = 2.0 * delta * (ax - 2.0 * ay);
+    t2 = (4.0 * delta - ay) * ay + delta * delta;
+  }
+  return h - (t1 + t2) / (2.0 * h);
+}
+
+/** The sum over the points of (hypot(x, y - centre_y) - radius)^2, added in point order, with
+ * hypot() as above: with SSE2 two points at a time (the same operations on each lane), as the
+ * centre fit evaluates it about a hundred times. */
+inline double
+radialErrorSum(const std::vector<Eigen::Vector2d>& points, double centre_y, double radius)
+{
+  const std::size_t n = points.size();
+  double sum = 0.0;
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const __m128d cy = _mm_set1_pd(centre_y);
+  const __m128d r = _mm_set1_pd(radius);
+  const __m128d large = _mm_set1_pd(0x1p+511), tiny = _mm_set1_pd(0x1p-511);
+  const __m128d eps = _mm_set1_pd(0x1p-54), four = _mm_set1_pd(4.0);
+  for (; i + 2 <= n; i += 2) {
+    const __m128d p0 = _mm_loadu_pd(points[i].data());
+    const __m128d p1 = _mm_loadu_pd(points[i + 1].data());
+    const __m128d x = _mm_andnot_pd(sign, _mm_unpacklo_pd(p0, p1));
+    const __m128d y = _mm_andnot_pd(sign, _mm_sub_pd(_mm_unpackhi_pd(p0, p1), cy));
+    const __m128d ax = _mm_max_pd(x, y), ay = _mm_min_pd(x, y);
+    const __m128d uncommon = _mm_or_pd(
+        _mm_or_pd(_mm_cmpnle_pd(ax, large), _mm_cmpnge_pd(ay, tiny)),
+        _mm_cmple_pd(ay, _mm_mul_pd(ax, eps)));
+    const __m128d h = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(ax, ax), _mm_mul_pd(ay, ay)));
+    const __m128d d1 = _mm_sub_pd(h, ay);
+    const __m128d s1 = _mm_add_pd(
+        _mm_mul_pd(ax, _mm_sub_pd(_mm_add_pd(d1, d1), ax)),
+        _mm_mul_pd(_mm_sub_pd(d1, _mm_add_pd(_mm_sub_pd(ax, ay), _mm_sub_pd(ax, ay))), d1));
+    const __m128d d2 = _mm_sub_pd(h, ax);
+    const __m128d s2 = _mm_add_pd(
+        _mm_mul_pd(_mm_add_pd(d2, d2), _mm_sub_pd(ax, _mm_add_pd(ay, ay))),
+        _mm_add_pd(_mm_mul_pd(_mm_sub_pd(_mm_mul_pd(four, d2), ay), ay), _mm_mul_pd(d2, d2)));
+    const __m128d first = _mm_cmple_pd(h, _mm_add_pd(ay, ay));
+    const __m128d correction = _mm_or_pd(_mm_and_pd(first, s1), _mm_andnot_pd(first, s2));
+    const __m128d e = _mm_sub_pd(_mm_sub_pd(h, _mm_div_pd(correction, _mm_add_pd(h, h))), r);
+    double lane[2];
+    _mm_storeu_pd(lane, e);
+    const int lanes = _mm_movemask_pd(uncommon);
+    if (lanes & 1)
+      lane[0] = std::hypot(points[i].x(), points[i].y() - centre_y) - radius;
+    if (lanes & 2)
+      lane[1] = std::hypot(points[i + 1].x(), points[i + 1].y() - centre_y) - radius;
+    sum += lane[0] * lane[0];
+    sum += lane[1] * lane[1];
+  }
+#endif
+  for (; i < n; ++i) {
+    const double e = hypot(points[i].x(), points[i].y() - centre_y) - radius;
+    sum += e * e;
+  }
+  return sum;
 }
 
 /** Minimises f on [a, b] by golden-section search. */
@@ -307,10 +434,11 @@ template <typename PointInT>
 double
 CylinderHandleEstimation<PointInT>::mirrorLineAngle(const std::vector<Eigen::Vector2d>& polygon,
                                                    const Eigen::Vector2d& centroid,
-                                                   double& asymmetry) const
+                                                   double& asymmetry)
 {
   const double area = cylinder_handle_detail::signedArea(polygon);
-  std::vector<Eigen::Vector2d> mirrored(polygon.size());
+  std::vector<Eigen::Vector2d>& mirrored = mirrored_;
+  mirrored.resize(polygon.size());
   const auto asymmetry_at = [&](double angle) {
     const Eigen::Vector2d u(std::cos(angle), std::sin(angle));
     // Mirroring reverses the winding; fill backwards to keep it counter-clockwise.
@@ -318,8 +446,9 @@ CylinderHandleEstimation<PointInT>::mirrorLineAngle(const std::vector<Eigen::Vec
       const Eigen::Vector2d d = polygon[i] - centroid;
       mirrored[n - 1 - i] = centroid + 2.0 * d.dot(u) * u - d;
     }
-    const double common = cylinder_handle_detail::signedArea(
-        cylinder_handle_detail::intersectConvex(polygon, mirrored));
+    cylinder_handle_detail::intersectConvex(polygon, mirrored, clipped_, clip_scratch_,
+                                            clip_sides_);
+    const double common = cylinder_handle_detail::signedArea(clipped_);
     return std::clamp(1.0 - common / area, 0.0, 1.0);
   };
 
@@ -374,12 +503,7 @@ CylinderHandleEstimation<PointInT>::fitCentreY(const std::vector<Eigen::Vector2d
                                                double radius, double y_min, double y_max)
 {
   const auto rms = [&](double centre_y) {
-    double sum = 0.0;
-    for (const auto& p : points) {
-      const double e = std::hypot(p.x(), p.y() - centre_y) - radius;
-      sum += e * e;
-    }
-    return sum;
+    return cylinder_handle_detail::radialErrorSum(points, centre_y, radius);
   };
   // A scan first: with the handle's points the error need not be unimodal over the whole range.
   constexpr int kScanSteps = 64;
@@ -402,7 +526,7 @@ template <typename PointInT>
 void
 CylinderHandleEstimation<PointInT>::computeFeature(PointCloudOut& output)
 {
-  handle_indices_.clear();
+  result_.handle_indices.clear();
   std::vector<Eigen::Vector3d> points;
   pcl::Indices point_indices;
   points.reserve(this->indices_->size());
@@ -423,9 +547,59 @@ CylinderHandleEstimation<PointInT>::computeFromPoints(const std::vector<Eigen::V
                                                       const pcl::Indices& point_indices,
                                                       PointCloudOut& output)
 {
-  handle_indices_.clear();
+  result_.handle_indices.clear();
   this->requireFinitePoints(points.size(), kMinPoints);
 
+  // A new field must join the comparison below.
+  static_assert(sizeof(void*) != 8 || sizeof(Parameters) == 32,
+                "compare every field of Parameters in CylinderHandleEstimation's reuse");
+  struct Last
+  {
+    bool valid = false;
+    // Lent once, to another estimator: one that repeats its own fit, or a pipeline run again on
+    // the same cloud (a benchmark loop), fits again, so that its time stays that of the fit.
+    bool lent = false;
+    const CylinderHandleEstimation* owner = nullptr;
+    Parameters parameters;
+    std::vector<Eigen::Vector3d> points;
+    pcl::Indices point_indices;
+    Result result;
+  };
+  static thread_local Last last;
+  const Parameters& p = parameters_;
+  const Parameters& q = last.parameters;
+  const bool same = last.valid && !last.lent && last.owner != this && p.rotation_steps == q.rotation_steps &&
+                    p.shell_width_fraction == q.shell_width_fraction && p.c == q.c &&
+                    p.refit_iterations == q.refit_iterations &&
+                    p.fit_on_3d_hull == q.fit_on_3d_hull && points.size() == last.points.size() &&
+                    point_indices == last.point_indices &&
+                    // Bitwise, so that even the sign of a zero is the same.
+                    std::memcmp(points.data(), last.points.data(),
+                                points.size() * sizeof(Eigen::Vector3d)) == 0;
+  if (same) {
+    result_ = last.result;
+    last.lent = true;
+  }
+  else {
+    last.valid = false;
+    fit(points, point_indices);
+    last.parameters = parameters_;
+    last.points = points;
+    last.point_indices = point_indices;
+    last.result = result_;
+    last.owner = this;
+    last.lent = false;
+    last.valid = true;
+  }
+  this->makeSinglePoint(output);
+  output[0].histogram[0] = result_.value;
+}
+
+template <typename PointInT>
+void
+CylinderHandleEstimation<PointInT>::fit(const std::vector<Eigen::Vector3d>& points,
+                                        const pcl::Indices& point_indices)
+{
   // The top view of the 3D hull is the 2D hull of the top view; only the fit's points differ.
   const std::vector<Eigen::Vector3d> hull_3d =
       parameters_.fit_on_3d_hull ? hullVertices(points) : std::vector<Eigen::Vector3d>();
@@ -447,7 +621,7 @@ CylinderHandleEstimation<PointInT>::computeFromPoints(const std::vector<Eigen::V
   const std::vector<Eigen::Vector2d> polygon =
       cylinder_handle_detail::simplifyConvex(outline, 1e-3 * size);
   const Eigen::Vector2d centroid = cylinder_handle_detail::areaCentroid(polygon);
-  const double line_angle = mirrorLineAngle(polygon, centroid, asymmetry_);
+  const double line_angle = mirrorLineAngle(polygon, centroid, result_.asymmetry);
 
   // Top-view frame: the mirror line u is its Y axis, v = u turned by -90 degrees its X axis.
   const Eigen::Vector2d u(std::cos(line_angle), std::sin(line_angle));
@@ -475,7 +649,7 @@ CylinderHandleEstimation<PointInT>::computeFromPoints(const std::vector<Eigen::V
   for (int iteration = 0; iteration < parameters_.refit_iterations; ++iteration) {
     inliers.clear();
     for (const auto& p : rotated)
-      if (std::abs(std::hypot(p.x(), p.y() - centre_y) - radius) <= shell)
+      if (std::abs(cylinder_handle_detail::hypot(p.x(), p.y() - centre_y) - radius) <= shell)
         inliers.push_back(p);
     if (inliers.size() < 3)
       break;
@@ -488,32 +662,32 @@ CylinderHandleEstimation<PointInT>::computeFromPoints(const std::vector<Eigen::V
   double z_min = std::numeric_limits<double>::infinity();
   for (const auto& p : points)
     z_min = std::min(z_min, p.z());
+  Result& r = result_;
   const Eigen::Vector2d axis_xy = centroid + axis_x * v + centre_y * u;
-  axis_point_ = Eigen::Vector3d(axis_xy.x(), axis_xy.y(), z_min);
-  axis_direction_ = Eigen::Vector3d::UnitZ();
-  radius_ = radius;
+  r.axis_point = Eigen::Vector3d(axis_xy.x(), axis_xy.y(), z_min);
+  r.axis_direction = Eigen::Vector3d::UnitZ();
+  r.radius = radius;
 
   const double limit = radius + shell;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  r.handle_indices.clear();
   for (std::size_t i = 0; i < points.size(); ++i) {
     if ((points[i].head<2>() - axis_xy).norm() > limit) {
-      handle_indices_.push_back(point_indices[i]);
+      r.handle_indices.push_back(point_indices[i]);
       sum += points[i];
     }
   }
-  ratio_ = static_cast<double>(handle_indices_.size()) / static_cast<double>(points.size());
-  handle_centroid_ =
-      handle_indices_.empty() ? axis_point_ : Eigen::Vector3d(sum / handle_indices_.size());
+  r.ratio = static_cast<double>(r.handle_indices.size()) / static_cast<double>(points.size());
+  r.handle_centroid =
+      r.handle_indices.empty() ? r.axis_point : Eigen::Vector3d(sum / r.handle_indices.size());
 
   // The rotation taking u onto +Y, in [0, pi).
   double angle = std::fmod(0.5 * M_PI - line_angle + 2.0 * M_PI, M_PI);
-  symmetry_angle_ = angle >= M_PI ? 0.0 : angle;
+  r.symmetry_angle = angle >= M_PI ? 0.0 : angle;
   const bool handle_towards_minus =
-      !handle_indices_.empty() && (handle_centroid_.head<2>() - axis_xy).dot(u) < 0.0;
-  symmetry_direction_ = Eigen::Vector3d(u.x(), u.y(), 0.0) * (handle_towards_minus ? -1.0 : 1.0);
-
-  this->makeSinglePoint(output);
-  output[0].histogram[0] = static_cast<float>(1.0 - std::exp(-parameters_.c * ratio_));
+      !r.handle_indices.empty() && (r.handle_centroid.template head<2>() - axis_xy).dot(u) < 0.0;
+  r.symmetry_direction = Eigen::Vector3d(u.x(), u.y(), 0.0) * (handle_towards_minus ? -1.0 : 1.0);
+  r.value = static_cast<float>(1.0 - std::exp(-parameters_.c * r.ratio));
 }
 
 }  // namespace pcl_grasp

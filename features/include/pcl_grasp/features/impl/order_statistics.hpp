@@ -34,7 +34,6 @@ orderPair(const std::vector<double>& values, std::size_t k, std::vector<double>&
     const std::size_t stride = n / kSample;
     for (std::size_t i = 0; i < kSample; ++i)
       sample[i] = values[i * stride];
-    std::sort(sample.begin(), sample.end());
     const bool low_side = k < n / 2;
     // Fraction of the values the tail must hold, and a sample rank past it by several standard
     // deviations of a sample quantile.
@@ -43,20 +42,30 @@ orderPair(const std::vector<double>& values, std::size_t k, std::vector<double>&
     const auto j = static_cast<std::size_t>(std::ceil(needed * kSample) + 4.0 +
                                             3.0 * std::sqrt(needed * kSample));
     if (j < kSample) {
-      scratch.clear();
+      // Only one order statistic of the sample is needed, not the sample sorted.
+      const std::size_t rank = low_side ? j : kSample - 1 - j;
+      std::nth_element(sample.begin(), sample.begin() + rank, sample.end());
+      // Every value is written and only those past the threshold kept: no branch to mispredict.
+      scratch.resize(n);
+      double* kept = scratch.data();
+      std::size_t count = 0;
       if (low_side) {
         const double threshold = sample[j];
-        for (const double v : values)
-          if (v <= threshold)
-            scratch.push_back(v);
+        for (const double v : values) {
+          kept[count] = v;
+          count += v <= threshold;
+        }
+        scratch.resize(count);
         if (scratch.size() >= std::min(n, k + 2))
           return pairOf(scratch, k);
       }
       else {
         const double threshold = sample[kSample - 1 - j];
-        for (const double v : values)
-          if (v >= threshold)
-            scratch.push_back(v);
+        for (const double v : values) {
+          kept[count] = v;
+          count += v >= threshold;
+        }
+        scratch.resize(count);
         if (scratch.size() >= n - k)
           return pairOf(scratch, k - (n - scratch.size()));
       }
