@@ -52,6 +52,20 @@ sizes(benchmark::internal::Benchmark* b)
   b->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
 }
 
+/** The outlier removals' sizes: to 100k as the others, and 1M apart, one call in one repetition
+ * (its median is that call): it takes about 9 s, long enough to be steady. */
+void
+sizesTo100k(benchmark::internal::Benchmark* b)
+{
+  b->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond);
+}
+
+void
+oneCallAt1M(benchmark::internal::Benchmark* b)
+{
+  b->Arg(1000000)->Iterations(1)->Repetitions(1)->Unit(benchmark::kMillisecond);
+}
+
 void
 BM_MeshSampler(benchmark::State& state)
 {
@@ -142,14 +156,16 @@ BM_PclOutlierRemoval(benchmark::State& state)
   filter.setStddevMulThresh(2.0);
   runPclFilter(state, filter);
 }
-BENCHMARK(BM_PclOutlierRemoval)->Apply(sizes);
+BENCHMARK(BM_PclOutlierRemoval)->Apply(sizesTo100k);
+BENCHMARK(BM_PclOutlierRemoval)->Apply(oneCallAt1M);
 
 void
 BM_OutlierRemoval(benchmark::State& state)
 {
   runStage(state, pcl_grasp::makeOutlierRemovalStage<pcl::PointXYZ>({20, 2.0}));
 }
-BENCHMARK(BM_OutlierRemoval)->Apply(sizes);
+BENCHMARK(BM_OutlierRemoval)->Apply(sizesTo100k);
+BENCHMARK(BM_OutlierRemoval)->Apply(oneCallAt1M);
 
 void
 BM_CropBox(benchmark::State& state)
