@@ -44,8 +44,10 @@ PrincipalAxesAlignment<PointT>::applyFilter(PointCloud& output)
   // Eigenvalues ascend: column 2 is the major axis, column 0 the minor one.
   auto positiveSkew = [&](Eigen::Vector3d axis) {
     double skew = 0.0;
-    for (const auto& p : points)
-      skew += std::pow(axis.dot(p - centroid), 3);
+    for (const auto& p : points) {
+      const double d = axis.dot(p - centroid);
+      skew += d * d * d;
+    }
     return skew < 0.0 ? Eigen::Vector3d(-axis) : axis;
   };
   const Eigen::Vector3d x_axis = positiveSkew(solver.eigenvectors().col(2));

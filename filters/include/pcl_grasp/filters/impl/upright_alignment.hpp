@@ -68,8 +68,10 @@ UprightAlignment<PointT>::yawToPrincipalAxis(const std::vector<Eigen::Vector3d>&
 
   // Rows of the yaw rotation: the major axis becomes X, its left normal Y.
   double skew = 0.0;
-  for (const auto& p : points)
-    skew += std::pow(major.dot(p.head<2>() - mean), 3);
+  for (const auto& p : points) {
+    const double d = major.dot(p.head<2>() - mean);
+    skew += d * d * d;  // std::pow(d, 3) was a third of the alignment's time; only the sign is used
+  }
   const Eigen::Vector2d x_axis = skew < 0.0 ? Eigen::Vector2d(-major) : major;
   Eigen::Matrix3d yaw = Eigen::Matrix3d::Identity();
   yaw.row(0) << x_axis.x(), x_axis.y(), 0.0;
