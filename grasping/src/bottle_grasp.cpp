@@ -2,8 +2,19 @@
 
 #include "grasp_geometry.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace pcl_grasp
 {
+BottleGrasp::Parameters
+BottleGrasp::paperParameters()
+{
+  Parameters parameters;
+  parameters.placement = Placement::centroid;
+  return parameters;
+}
+
 BottleGrasp::BottleGrasp() : BottleGrasp(Parameters{}) {}
 
 BottleGrasp::BottleGrasp(const Parameters& parameters) : parameters_(parameters)
@@ -17,7 +28,35 @@ BottleGrasp::BottleGrasp(const Parameters& parameters) : parameters_(parameters)
     throw ParameterError("BottleGrasp: slab_half_height_fraction (" +
                          grasp_detail::text(parameters.slab_half_height_fraction) +
                          ") must lie in (0, 0.5]");
+  if (!(parameters.max_depth_fraction > 0.f && parameters.max_depth_fraction <= 1.f))
+    throw ParameterError("BottleGrasp: max_depth_fraction (" +
+                         grasp_detail::text(parameters.max_depth_fraction) +
+                         ") must lie in (0, 1]");
 }
+
+namespace
+{
+/** The minor axis of the points' spread in the X-Y plane (the direction across which the slab is
+ * narrowest for an oval or a flat body); +Y when the spread is the same in every direction. */
+Eigen::Vector3f
+minorHorizontalAxis(const std::vector<Eigen::Vector3f>& points)
+{
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points)
+    mean += p.head<2>().cast<double>();
+  mean /= static_cast<double>(points.size());
+  double sxx = 0.0, syy = 0.0, sxy = 0.0;
+  for (const auto& p : points) {
+    const Eigen::Vector2d d = p.head<2>().cast<double>() - mean;
+    sxx += d.x() * d.x();
+    syy += d.y() * d.y();
+    sxy += d.x() * d.y();
+  }
+  const double major = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+  return Eigen::Vector3f(static_cast<float>(-std::sin(major)), static_cast<float>(std::cos(major)),
+                         0.f);
+}
+}  // namespace
 
 Grasp
 BottleGrasp::estimate(const GraspRequest& request)
@@ -39,6 +78,19 @@ BottleGrasp::estimate(const GraspRequest& request)
   if (parameters_.height == Height::mid_height)
     grasp.position.z() = 0.5f * (z_min + z_max);
 
+  const bool body = parameters_.placement == Placement::body;
+  const float half_slab =
+      body ? std::max(parameters_.slab_half_height_fraction * height,
+                      0.5f * request.gripper.finger_width)
+           : parameters_.slab_half_height_fraction * height;
+  std::vector<Eigen::Vector3f> slab;
+  for (const auto& p : points)
+    if (std::abs(p.z() - grasp.position.z()) <= half_slab)
+      slab.push_back(p);
+  if (slab.size() < 2)
+    throw InputError(estimator + ": fewer than 2 points within " + text(half_slab) +
+                     " of the grasp height " + text(grasp.position.z()));
+
   Eigen::Vector3f approach = Eigen::Vector3f::Zero();
   if (parameters_.use_sensor_origin && request.sensor_origin) {
     approach = horizontal(grasp.position - *request.sensor_origin);
@@ -59,19 +111,23 @@ BottleGrasp::estimate(const GraspRequest& request)
                                "-X instead");
       approach = -Eigen::Vector3f::UnitX();
     }
+    if (body) {
+      // The whole body is seen: close across its narrowest side, from the reference's side.
+      const Eigen::Vector3f across = minorHorizontalAxis(slab).cross(Eigen::Vector3f::UnitZ());
+      approach = across.dot(approach) >= 0.f ? across : Eigen::Vector3f(-across);
+    }
   }
   grasp.frame = horizontalFrame(approach);
 
-  const float half_slab = parameters_.slab_half_height_fraction * height;
-  std::vector<Eigen::Vector3f> slab;
-  for (const auto& p : points)
-    if (std::abs(p.z() - grasp.position.z()) <= half_slab)
-      slab.push_back(p);
-  if (slab.size() < 2)
-    throw InputError(estimator + ": fewer than 2 points within " + text(half_slab) +
-                     " of the grasp height " + text(grasp.position.z()));
   const auto [lo, hi] = extentAlong(slab, grasp.closing());
   grasp.width = hi - lo;
+  if (body) {
+    const auto [near, far] = extentAlong(slab, grasp.approach());
+    const float depth = std::min(std::max(0.5f * (far - near), 0.5f * grasp.width),
+                                 parameters_.max_depth_fraction * request.gripper.finger_depth);
+    grasp.position += (0.5f * (lo + hi) - grasp.position.dot(grasp.closing())) * grasp.closing();
+    grasp.position += (near + depth - grasp.position.dot(grasp.approach())) * grasp.approach();
+  }
   grasp.score = 1.f;
   checkOpening(grasp, request.gripper, "the object");
   if (!grasp.feasible)

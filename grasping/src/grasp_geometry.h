@@ -81,18 +81,41 @@ horizontalFrame(const Eigen::Vector3f& approach)
   return Grasp::makeFrame(approach, Eigen::Vector3f::UnitZ().cross(approach));
 }
 
-/** The handle's bar at the handle's height: the mean of the handle points within half_height of
- * the handle centroid's z. The centroid of a loop lies inside the loop, in the air; the bar is
- * where the fingers can close. Falls back to the centroid if the slab holds fewer than 3 points. */
-inline Eigen::Vector3f
-handleBarPoint(const std::vector<Eigen::Vector3f>& handle_points, float half_height)
+/** The points within half_height of height. */
+inline std::vector<Eigen::Vector3f>
+slabAt(const std::vector<Eigen::Vector3f>& points, float height, float half_height)
 {
-  const Eigen::Vector3f centroid = mean(handle_points);
   std::vector<Eigen::Vector3f> slab;
-  for (const auto& p : handle_points)
-    if (std::abs(p.z() - centroid.z()) <= half_height)
+  for (const auto& p : points)
+    if (std::abs(p.z() - height) <= half_height)
       slab.push_back(p);
-  return slab.size() >= 3 ? mean(slab) : centroid;
+  return slab;
+}
+
+/** The handle's bar: the handle points within depth of the handle's outermost point along
+ * outward (robust: its 95th percentile), the part of the loop that fingers coming in along
+ * -outward meet first with nothing beyond it. The centroid of a loop lies inside the loop, in the
+ * air, and its height is pulled towards whichever arm the view shows more of; a handle that
+ * slants (an ear fixed at the rim) has its bar at the apex, not at mid-height. Every handle point
+ * if fewer than 3 are that far out. */
+inline std::vector<Eigen::Vector3f>
+handleBar(const std::vector<Eigen::Vector3f>& handle_points, const Eigen::Vector3f& outward,
+          float depth)
+{
+  std::vector<float> reach;
+  reach.reserve(handle_points.size());
+  for (const auto& p : handle_points)
+    reach.push_back(p.dot(outward));
+  if (reach.empty())
+    return handle_points;
+  const std::size_t top = reach.size() - 1 - reach.size() / 20;
+  std::nth_element(reach.begin(), reach.begin() + top, reach.end());
+  const float apex = reach[top];
+  std::vector<Eigen::Vector3f> bar;
+  for (const auto& p : handle_points)
+    if (p.dot(outward) >= apex - depth)
+      bar.push_back(p);
+  return bar.size() >= 3 ? bar : handle_points;
 }
 
 inline std::string
@@ -125,6 +148,15 @@ checkBarHalfHeightFraction(const std::string& class_name, float fraction)
                          ") must lie in (0, 10]");
 }
 
+/** ParameterError "<class_name>: max_bar_fraction (<value>) must lie in (0, 1]". */
+inline void
+checkMaxBarFraction(const std::string& class_name, float fraction)
+{
+  if (!(fraction > 0.f && fraction <= 1.f))
+    throw ParameterError(class_name + ": max_bar_fraction (" + text(fraction) +
+                         ") must lie in (0, 1]");
+}
+
 /** The finite points of the request's cloud (see finitePoints: at least Estimation::kMinPoints),
  * after running a handle estimation (a pcl::Histogram<1> feature) on the cloud into value; an
  * InputError the estimation throws comes out prefixed with the estimator's name. */
@@ -144,14 +176,35 @@ runHandleEstimation(Estimation& estimation, const GraspRequest& request,
   return points;
 }
 
-/** The grasp of a handle's bar: at handleBarPoint of the request's points at handle_indices, in
- * the frame frame_at(position) returns (which may throw), as wide as the handle along the closing
- * axis, scored score if the gripper opens that wide and 0 otherwise. */
+/** What a handle's bar may be: at most max_thickness thick (else it is a bulge of the body, not a
+ * handle: an InputError "<estimator>: no handle found (...)" naming what, e.g. "the cylinder's
+ * diameter"), and how much wider than its thickness the fingers open (the side of the bar the
+ * view does not show). Metres. */
+struct BarLimits
+{
+  float max_thickness;
+  std::string what;
+  float clearance;
+};
+
+/** The grasp of a handle's bar, the handle points being the request's points at handle_indices:
+ * at the mean of handleBar (with outward the reverse of the approach frame_at gives at the handle
+ * points' mean, and depth 2 * half_height, at least half the finger width), in the frame
+ * frame_at(position) returns (which may throw), scored score if the gripper opens wide enough and
+ * 0 otherwise.
+ *
+ * width: the bar's thickness, the larger of its extent along the closing direction (of the handle
+ * points the fingers touch: within half the finger width of the gripping point's height) and its
+ * extent along the approach: a bar is about as thick across as it is deep, and a view from the
+ * side shows only the one face of it that faces the camera. The gripping point is put in the
+ * middle of that thickness across; when the view shows less than the thickness across, the
+ * hidden part is taken to lie away from the sensor. The width is the thickness plus
+ * limits.clearance; a bar thicker than limits.max_thickness is an InputError. */
 template <typename FrameAt>
 Grasp
 handleBarGrasp(const GraspRequest& request, const std::string& estimator,
                const pcl::Indices& handle_indices, float half_height, const FrameAt& frame_at,
-               float score)
+               float score, const BarLimits& limits)
 {
   std::vector<Eigen::Vector3f> handle;
   handle.reserve(handle_indices.size());
@@ -161,10 +214,32 @@ handleBarGrasp(const GraspRequest& request, const std::string& estimator,
   Grasp grasp;
   grasp.strategy = estimator;
   grasp.object_class = request.object_class;
-  grasp.position = handleBarPoint(handle, half_height);
+  const Eigen::Vector3f outward = -frame_at(mean(handle)).col(0);
+  const float finger_half_width = 0.5f * request.gripper.finger_width;
+  const std::vector<Eigen::Vector3f> bar =
+      handleBar(handle, outward, std::max(2.f * half_height, finger_half_width));
+  grasp.position = mean(bar);
   grasp.frame = frame_at(grasp.position);
-  const auto [lo, hi] = extentAlong(handle, grasp.closing());
-  grasp.width = hi - lo;
+
+  std::vector<Eigen::Vector3f> held =
+      slabAt(handle, grasp.position.z(), std::max(half_height, finger_half_width));
+  if (held.size() < 3)
+    held = bar;
+  const auto [lo, hi] = extentAlong(held, grasp.closing());
+  const auto [near, far] = extentAlong(bar, grasp.approach());
+  const float across = hi - lo;
+  const float thickness = std::max(across, far - near);
+  float centre = 0.5f * (lo + hi);
+  if (request.sensor_origin && thickness > across) {
+    const float away = grasp.closing().dot(grasp.position - *request.sensor_origin);
+    centre += (away >= 0.f ? 0.5f : -0.5f) * (thickness - across);
+  }
+  if (thickness > limits.max_thickness)
+    throw InputError(estimator + ": no handle found (the bar would be " + text(thickness) +
+                     " m thick, more than " + limits.what + " allows, " +
+                     text(limits.max_thickness) + " m: a bulge of the body, not a handle)");
+  grasp.position += (centre - grasp.position.dot(grasp.closing())) * grasp.closing();
+  grasp.width = thickness + limits.clearance;
   grasp.score = score;
   checkOpening(grasp, request.gripper, "the handle");
   if (!grasp.feasible)

@@ -15,6 +15,11 @@ HoughHandleGrasp::HoughHandleGrasp(const Parameters& parameters) : parameters_(p
     throw ParameterError("HoughHandleGrasp: min_handle_points (" +
                          std::to_string(parameters.min_handle_points) + ") must be >= 1");
   grasp_detail::checkBarHalfHeightFraction("HoughHandleGrasp", parameters.bar_half_height_fraction);
+  grasp_detail::checkMaxBarFraction("HoughHandleGrasp", parameters.max_bar_fraction);
+  if (!(std::isfinite(parameters.bar_clearance) && parameters.bar_clearance >= 0.f))
+    throw ParameterError("HoughHandleGrasp: bar_clearance (" +
+                         grasp_detail::text(parameters.bar_clearance) +
+                         ") must be finite and >= 0");
 }
 
 Grasp
@@ -45,9 +50,11 @@ HoughHandleGrasp::estimate(const GraspRequest& request)
                                         : Eigen::Vector3f(Eigen::Vector3f::UnitZ().cross(approach));
     return Grasp::makeFrame(approach, closing);
   };
+  const BarLimits limits{parameters_.max_bar_fraction * 2.f * half_extent,
+                         "max_bar_fraction of the object's width", parameters_.bar_clearance};
   return handleBarGrasp(request, estimator, indices,
                         parameters_.bar_half_height_fraction * half_extent, frame_at,
-                        value[0].histogram[0]);
+                        value[0].histogram[0], limits);
 }
 
 }  // namespace pcl_grasp

@@ -19,6 +19,11 @@ MugHandleGrasp::MugHandleGrasp(const Parameters& parameters) : parameters_(param
     throw ParameterError("MugHandleGrasp: min_handle_fraction (" +
                          text(parameters.min_handle_fraction) + ") must lie in [0, 1]");
   grasp_detail::checkBarHalfHeightFraction("MugHandleGrasp", parameters.bar_half_height_fraction);
+  grasp_detail::checkMaxBarFraction("MugHandleGrasp", parameters.max_bar_fraction);
+  if (!(std::isfinite(parameters.bar_clearance) && parameters.bar_clearance >= 0.f))
+    throw ParameterError("MugHandleGrasp: bar_clearance (" +
+                         grasp_detail::text(parameters.bar_clearance) +
+                         ") must be finite and >= 0");
 }
 
 Grasp
@@ -48,8 +53,10 @@ MugHandleGrasp::estimate(const GraspRequest& request)
       throw InputError(estimator + ": the handle lies on the cylinder's axis");
     return horizontalFrame(approach);
   };
+  const BarLimits limits{parameters_.max_bar_fraction * 2.f * radius,
+                         "max_bar_fraction of the cylinder's diameter", parameters_.bar_clearance};
   return handleBarGrasp(request, estimator, indices, parameters_.bar_half_height_fraction * radius,
-                        frame_at, value[0].histogram[0]);
+                        frame_at, value[0].histogram[0], limits);
 }
 
 }  // namespace pcl_grasp

@@ -27,6 +27,7 @@ PlateRimGrasp::estimate(const GraspRequest& request)
 {
   using namespace grasp_detail;
   const std::string estimator = name();
+  bucket_maxima_.clear();
   const std::vector<Eigen::Vector3f> points = finitePoints(request, estimator, kMinPoints);
   const auto [z_min, z_max] = extentAlong(points, Eigen::Vector3f::UnitZ());
   const auto [x_min, x_max] = extentAlong(points, Eigen::Vector3f::UnitX());
@@ -55,35 +56,79 @@ PlateRimGrasp::estimate(const GraspRequest& request)
   for (const int index : best) {
     if (index < 0)
       continue;
+    bucket_maxima_.push_back(points[index]);
     if (largest < 0 || points[index].x() > points[largest].x())
       largest = index;
     if (smallest < 0 || points[index].x() < points[smallest].x())
       smallest = index;
   }
+  std::vector<std::string> bucket_warnings;
   Eigen::Vector3f approach = points[smallest] - points[largest];
   approach.y() = 0.f;
   if (!(approach.norm() > 1e-6f * std::max(1.f, x_max - x_min))) {
-    grasp.warnings.push_back(estimator + ": every bucket reaches as far out; approached along -X");
+    bucket_warnings.push_back(estimator + ": every bucket reaches as far out; approached along -X");
     approach = -Eigen::Vector3f::UnitX();
   }
   else if (approach.z() > 0.f) {
-    grasp.warnings.push_back(estimator +
-                             ": the widest slab is at the bottom, which the rule would approach "
-                             "from below; approached horizontally instead");
+    bucket_warnings.push_back(estimator +
+                              ": the widest slab is at the bottom, which the rule would approach "
+                              "from below; approached horizontally instead");
     approach.z() = 0.f;
   }
   if (approach.norm() < 1e-6f)
     approach = -Eigen::Vector3f::UnitX();
   approach.normalize();
 
-  // The rim around the gripping point: its least-variance axis is the thin one.
-  const Eigen::Vector3f rim_point = points[overall];
+  Eigen::Vector3f rim_point = points[overall];
   std::vector<Eigen::Vector3f> near;
-  for (const auto& p : points)
-    if ((p - rim_point).norm() <= parameters_.neighbourhood_radius)
-      near.push_back(p);
+  if (parameters_.approach == Approach::along_wall) {
+    // The rim is the top edge: the outermost of the points near the top (a bowl that bulges
+    // below its lip would otherwise be held at the bulge, with the lip above the palm).
+    const float top = z_max - 0.5f * parameters_.neighbourhood_radius;
+    for (const auto& p : points)
+      if (p.z() >= top && (rim_point.z() < top || p.x() > rim_point.x()))
+        rim_point = p;
+    // What the fingers hold: the rim within half their width of the gripping point along Y.
+    const float half_width = 0.5f * request.gripper.finger_width;
+    for (const auto& p : points)
+      if ((p - rim_point).norm() <= parameters_.neighbourhood_radius &&
+          std::abs(p.y() - rim_point.y()) <= half_width)
+        near.push_back(p);
+  }
+  else
+    for (const auto& p : points)
+      if ((p - rim_point).norm() <= parameters_.neighbourhood_radius)
+        near.push_back(p);
   Eigen::Vector3f thin = Eigen::Vector3f::UnitZ();
-  if (near.size() >= 3) {
+  if (parameters_.approach == Approach::along_wall && near.size() >= 3) {
+    // The wall's profile in the X-Z plane: its major axis runs along the wall, its minor across.
+    const Eigen::Vector3f centre = mean(near);
+    double sxx = 0.0, szz = 0.0, sxz = 0.0;
+    for (const auto& p : near) {
+      const double dx = p.x() - centre.x(), dz = p.z() - centre.z();
+      sxx += dx * dx;
+      szz += dz * dz;
+      sxz += dx * dz;
+    }
+    const double angle = 0.5 * std::atan2(2.0 * sxz, sxx - szz);
+    Eigen::Vector3f wall(static_cast<float>(std::cos(angle)), 0.f,
+                         static_cast<float>(std::sin(angle)));
+    if (wall.dot(mean(points) - rim_point) < 0.f)
+      wall = -wall;
+    if (wall.z() > 0.f) {
+      grasp.warnings.push_back(estimator +
+                               ": the wall at the rim rises towards the object, which would be "
+                               "approached from below; approached horizontally instead");
+      wall.z() = 0.f;
+    }
+    if (wall.norm() > 1e-6f) {
+      approach = wall.normalized();
+      thin = Eigen::Vector3f::UnitY().cross(approach);
+      bucket_warnings.clear();
+    }
+  }
+  else if (near.size() >= 3) {
+    // The rim around the gripping point: its least-variance axis is the thin one.
     const Eigen::Vector3f centre = mean(near);
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
     for (const auto& p : near) {
@@ -93,6 +138,7 @@ PlateRimGrasp::estimate(const GraspRequest& request)
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
     thin = solver.eigenvectors().col(0).cast<float>();
   }
+  grasp.warnings.insert(grasp.warnings.end(), bucket_warnings.begin(), bucket_warnings.end());
   if (std::abs(thin.dot(approach)) > 0.999f) {
     // A rim whose thin axis is the approach cannot be closed across; close vertically.
     grasp.warnings.push_back(estimator + ": the rim is thin along the approach");
@@ -113,6 +159,12 @@ PlateRimGrasp::estimate(const GraspRequest& request)
     grasp.score = 0.5f;
   }
   checkOpening(grasp, request.gripper, "the rim");
+  if (parameters_.hold_small_whole && y_max - y_min <= request.gripper.max_opening) {
+    grasp.feasible = false;
+    grasp.warnings.push_back(estimator + ": the object is " + text(y_max - y_min) +
+                             " m across, within the gripper's max_opening of " +
+                             text(request.gripper.max_opening) + " m: held across its body");
+  }
   if (!grasp.feasible)
     grasp.score = 0.f;
   return grasp;

@@ -42,9 +42,11 @@ TEST(MugHandleGrasp, GraspsTheHandleBarApproachingTheAxis)
                 angle, 1e3 * distance, approach_error, 1e3 * grasp.width);
     EXPECT_LT(distance, 0.005) << "handle angle " << angle;
     EXPECT_LT(approach_error, 10.0) << "handle angle " << angle;
-    // Closing horizontal, across the bar: the tube's diameter.
+    // Closing horizontal, across the bar: the tube's diameter, opened by the bar clearance.
     EXPECT_NEAR(grasp.closing().z(), 0.f, 1e-5f);
-    EXPECT_NEAR(grasp.width, 2.f * mug.handle_minor_radius, 0.002f);
+    EXPECT_NEAR(grasp.width,
+                2.f * mug.handle_minor_radius + MugHandleGrasp::Parameters().bar_clearance,
+                0.002f);
     EXPECT_TRUE(pcl_grasp_test::isRotation(grasp.frame));
     EXPECT_TRUE(grasp.feasible);
     EXPECT_GT(grasp.score, 0.5f);
@@ -59,6 +61,7 @@ TEST(MugHandleGrasp, ThePlainHandleMeanLiesOffTheHandle)
   const auto object = alignedSample(pcl_grasp::synthetic::makeMug(mug));
   MugHandleGrasp::Parameters parameters;
   parameters.bar_half_height_fraction = 10.f;  // the slab takes every handle point
+  parameters.max_bar_fraction = 1.f;           // and the whole loop then counts as the bar
   const Grasp grasp =
       MugHandleGrasp(parameters).estimate(request(object.cloud)).transformed(object.to_input);
   const double distance = pcl_grasp_test::distanceFromHandleCentreLine(mug, grasp.position);

@@ -10,23 +10,44 @@
 namespace pcl_grasp
 {
 /** The paper's Glass/Bottle strategy (section II.D), registry name "bottle_side": grasp the
- * object at its centroid (the mean of the points), approached horizontally, the fingers closing
+ * object's body at the centroid's height, approached horizontally, the fingers closing
  * horizontally across it.
  *
- * Approach (horizontal, towards the object's centroid):
+ * Approach (horizontal, towards the object):
  * - from the sensor's side when the request has a sensor_origin and use_sensor_origin is set:
  *   the horizontal direction from the sensor towards the centroid, so the palm stays on the seen
- *   side of the object;
- * - else the paper's fixed reference point: from reference_point towards the centroid.
+ *   side of the object (and the closing direction crosses the line of sight, along which the
+ *   view shows the body's whole width);
+ * - else, with Placement::body, across the body's narrowest side: the closing direction is the
+ *   minor axis of the slab's horizontal spread (an oval or flat bottle is closed on across its
+ *   flat faces), the approach the side of it nearer the paper's reference direction;
+ * - else (Placement::centroid) the paper's fixed reference point: from reference_point towards
+ *   the centroid.
  * Closing: Z x approach, so the grasp's third axis is +Z. Width: the extent along closing of the
- * points within slab_half_height_fraction * object height of the grasp height (the object's
- * diameter there; a one-sided view still spans it). Infeasible, with a warning, when that exceeds
- * the gripper's max_opening. score: 1, or 0 when infeasible. */
+ * slab of points within the slab's half-height of the grasp height (the body's width there; a
+ * one-sided view still spans it). Infeasible, with a warning, when that exceeds the gripper's
+ * max_opening. score: 1, or 0 when infeasible.
+ *
+ * Gripping point (Placement::body, the default; departures from the paper, which grips at the
+ * centroid of the points): at the centroid's height; across, the middle of the slab's extent
+ * along closing (the fingers open symmetrically about it); along the approach, the body's middle
+ * (half the slab's extent along the approach, or half its width when that is larger, as when only
+ * the near side is seen: the centroid of a one-sided view lies in front of the axis), but never
+ * more than max_depth_fraction * finger_depth behind the slab's near surface: the palm stands
+ * behind the fingers' roots, and a body wider than the fingers are long is held off-centre
+ * rather than pushed into the palm. The slab's half-height is at least half the finger width
+ * (the fingers touch all of that). Placement::centroid is the paper's rule as written. */
 class BottleGrasp : public GraspEstimator
 {
 public:
   using Ptr = std::shared_ptr<BottleGrasp>;
   using ConstPtr = std::shared_ptr<const BottleGrasp>;
+
+  enum class Placement
+  {
+    centroid,  ///< the paper: at the centroid of the points
+    body       ///< at the body's middle, within the fingers' reach (see the class comment)
+  };
 
   enum class Height
   {
@@ -49,7 +70,17 @@ public:
     /** Half-height of the slab measuring the width, as a fraction of the object's height, in
      * (0, 0.5]. 0.05: 12 mm on a 24 cm bottle, a few hundred points at 5000. */
     float slab_half_height_fraction = 0.05f;
+    Placement placement = Placement::body;
+    /** Placement::body: the deepest the gripping point lies behind the body's near surface, as a
+     * fraction of the gripper's finger_depth, in (0, 1]. 0.6: 24 mm of 40 mm fingers, which
+     * leaves the palm clear when the pads hold the object 10 mm from the fingertips, and keeps
+     * the contact normals of an 85 mm round body within 26 degrees of the closing direction. */
+    float max_depth_fraction = 0.6f;
   };
+
+  /** The paper's rule as written: Placement::centroid, the other fields at their defaults. */
+  static Parameters
+  paperParameters();
 
   /** Fewest finite points estimate() accepts. */
   static constexpr std::size_t kMinPoints = 10;

@@ -20,9 +20,11 @@ namespace pcl_grasp
  *   combination of both perpendiculars).
  * - Closing: horizontal, perpendicular to the approach (Z x approach); the vertical if the
  *   approach is vertical.
- * - width: the extent of the handle points along the closing direction.
- * score: the feature's value. No asymmetric projection, or fewer than min_handle_points handle
- * points, is an InputError "hough_handle: no handle found (...)"; width > max_opening is
+ * - width: the bar's thickness (see MugHandleGrasp).
+ * score: the feature's value. No asymmetric projection, fewer than min_handle_points handle
+ * points, or a bar thicker than max_bar_fraction of the object's horizontal extent (a bulge of
+ * the body seen beside the boundary lines, not a handle: typical when the handle is hidden behind
+ * the body) is an InputError "hough_handle: no handle found (...)"; width > max_opening is
  * infeasible. */
 class HoughHandleGrasp : public GraspEstimator
 {
@@ -39,6 +41,14 @@ public:
     /** Half-height of the slab that finds the bar, as a fraction of the object's horizontal
      * half-extent (the larger of its x and y half-extents), in (0, 10]. */
     float bar_half_height_fraction = 0.1f;
+    /** The thickest bar taken for a handle, as a fraction of the object's horizontal extent (twice
+     * its larger half-extent), in (0, 1]. 1/3: a mug's handle is a few times thinner than its
+     * body (the generated mug: 12 mm on 80 mm). */
+    float max_bar_fraction = 1.f / 3.f;
+    /** Added to the bar's thickness for the opening, m, >= 0: a single view shows one side of
+     * the bar, so its thickness and middle are known to a few millimetres, and beside a handle
+     * there is room to open wider. */
+    float bar_clearance = 0.01f;
   };
 
   /** Throws ParameterError naming the field out of range. */
