@@ -1,0 +1,93 @@
+#include "test_support.h"
+
+#include <pcl_grasp/errors.h>
+#include <pcl_grasp/render/classify_record.h>
+
+#include <gtest/gtest.h>
+
+using pcl_grasp::ClassifyRecord;
+using pcl_grasp_test::TempDir;
+using pcl_grasp_test::writeFile;
+
+namespace
+{
+// As pcl_grasp_classify prints it.
+const std::string kMugLine =
+    "{\"file\":\"objects/mug.ply\",\"expected\":\"mug\",\"class\":\"mug\",\"rejected\":false,"
+    "\"margins\":{\"bottle\":-1.2,\"plate\":-1.1,\"mug\":1.3},\"grasp\":{\"position\":[0.07,0,"
+    "0.05],\"approach\":[-1,0,0],\"closing\":[0,1,0],\"width\":0.012,\"score\":0.9,\"strategy\":"
+    "\"mug_handle\",\"feasible\":true},\"timings_ms\":{\"voxel_grid\":1.5,\"total\":20},"
+    "\"warnings\":[\"one\"],\"points\":{\"input\":5000,\"filtered\":3000}}";
+const std::string kNoGraspLine =
+    "{\"file\":\"objects/box.ply\",\"class\":\"unknown\",\"rejected\":true,\"margins\":{"
+    "\"bottle\":-0.2},\"grasp\":null,\"timings_ms\":{},\"warnings\":[]}";
+}  // namespace
+
+TEST(ClassifyRecord, ParsesAClassifyLine)
+{
+  const ClassifyRecord record = ClassifyRecord::parse(kMugLine);
+  EXPECT_EQ(record.file, "objects/mug.ply");
+  EXPECT_EQ(record.expected, "mug");
+  EXPECT_EQ(record.label, "mug");
+  EXPECT_FALSE(record.rejected);
+  EXPECT_EQ(record.classes, (std::vector<std::string>{"bottle", "plate", "mug"}));
+  EXPECT_EQ(record.margins, (std::vector<double>{-1.2, -1.1, 1.3}));
+  ASSERT_TRUE(record.has_grasp);
+  EXPECT_TRUE(record.grasp.position.isApprox(Eigen::Vector3f(0.07f, 0.f, 0.05f)));
+  EXPECT_TRUE(record.grasp.approach().isApprox(-Eigen::Vector3f::UnitX()));
+  EXPECT_TRUE(record.grasp.axis().isApprox(-Eigen::Vector3f::UnitZ()));
+  EXPECT_FLOAT_EQ(record.grasp.width, 0.012f);
+  EXPECT_EQ(record.grasp.strategy, "mug_handle");
+  EXPECT_TRUE(record.grasp.feasible);
+  ASSERT_EQ(record.timings_ms.size(), 2u);
+  EXPECT_EQ(record.timings_ms[1].first, "total");
+  EXPECT_EQ(record.warnings, (std::vector<std::string>{"one"}));
+}
+
+TEST(ClassifyRecord, NullGraspAndApplyTo)
+{
+  const ClassifyRecord record = ClassifyRecord::parse(kNoGraspLine);
+  EXPECT_FALSE(record.has_grasp);
+  EXPECT_TRUE(record.rejected);
+  pcl_grasp::PipelineResult result;
+  result.label = "mug";
+  result.has_grasp = true;
+  result.warnings = {"old"};
+  record.applyTo(result);
+  EXPECT_EQ(result.label, "unknown");
+  EXPECT_TRUE(result.rejected);
+  EXPECT_FALSE(result.has_grasp);
+  EXPECT_TRUE(result.warnings.empty());
+  EXPECT_EQ(result.margins, (std::vector<double>{-0.2}));
+}
+
+TEST(ClassifyRecord, BadLinesAreInputErrors)
+{
+  EXPECT_THROW(ClassifyRecord::parse("{\"class\":"), pcl_grasp::InputError);
+  EXPECT_THROW(ClassifyRecord::parse("{\"file\":\"a\",\"error\":\"cannot read\"}"),
+               pcl_grasp::InputError);
+  EXPECT_THROW(ClassifyRecord::parse("{\"class\":\"mug\",\"grasp\":null}"), pcl_grasp::InputError);
+  EXPECT_THROW(ClassifyRecord::parse("{\"class\":\"mug\",\"margins\":{\"mug\":\"x\"},"
+                                     "\"grasp\":null}"),
+               pcl_grasp::InputError);
+  EXPECT_THROW(ClassifyRecord::parse("{\"class\":\"mug\",\"margins\":{},\"grasp\":{\"position\":"
+                                     "[1,2],\"approach\":[1,0,0],\"closing\":[0,1,0],\"width\":0}}"),
+               pcl_grasp::InputError);
+}
+
+TEST(ClassifyRecord, FindsTheLineOfAFileByItsName)
+{
+  TempDir dir;
+  writeFile(dir.file("out.jsonl"), kMugLine + "\n" + kNoGraspLine + "\n");
+  EXPECT_EQ(pcl_grasp::findClassifyRecord(dir.file("out.jsonl"), "objects/box.ply").label,
+            "unknown");
+  EXPECT_EQ(pcl_grasp::findClassifyRecord(dir.file("out.jsonl"), "/data/other/mug.ply").label,
+            "mug");
+  EXPECT_THROW(pcl_grasp::findClassifyRecord(dir.file("out.jsonl"), "bowl.ply"),
+               pcl_grasp::InputError);
+  EXPECT_THROW(pcl_grasp::findClassifyRecord(dir.file("missing.jsonl"), "mug.ply"),
+               pcl_grasp::InputError);
+  // A single line is taken whatever its file.
+  writeFile(dir.file("one.jsonl"), kMugLine + "\n");
+  EXPECT_EQ(pcl_grasp::findClassifyRecord(dir.file("one.jsonl"), "bowl.ply").label, "mug");
+}
