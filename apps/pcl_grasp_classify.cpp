@@ -1,6 +1,7 @@
 // pcl_grasp_classify: object files in, one JSON line (or a table row) per file out: the class,
 // the margins, the grasp in the file's frame, and the time of each pipeline stage.
 #include "app_main.h"
+#include "input_files.h"
 #include "json.h"
 #include "progress_bar.h"
 
@@ -15,7 +16,6 @@
 
 #include <boost/program_options.hpp>
 
-#include <glob.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -32,6 +32,7 @@ namespace
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
 using pcl_grasp::ParameterError;
+using pcl_grasp_apps::expandInputs;
 using pcl_grasp_apps::jsonArray;
 using pcl_grasp_apps::jsonNumber;
 using pcl_grasp_apps::jsonString;
@@ -49,47 +50,6 @@ struct Job
   std::string expected;                           ///< the manifest's label, if any
 };
 
-bool
-isObjectFile(const fs::path& path)
-{
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension == ".pcd" || extension == ".ply" || extension == ".obj" ||
-         extension == ".stl" || extension == ".off";
-}
-
-/** Folders become their object files (recursively, sorted); globs are expanded; anything else is
- * kept as given, so that a missing file is reported as that file's error. */
-std::vector<std::string>
-expandInputs(const std::vector<std::string>& inputs)
-{
-  std::vector<std::string> files;
-  for (const auto& input : inputs) {
-    std::error_code error;
-    if (fs::is_directory(input, error)) {
-      std::vector<std::string> found;
-      for (fs::recursive_directory_iterator it(input, error), end; !error && it != end;
-           it.increment(error))
-        if (it->is_regular_file(error) && isObjectFile(it->path()))
-          found.push_back(it->path().string());
-      std::sort(found.begin(), found.end());
-      files.insert(files.end(), found.begin(), found.end());
-    }
-    else if (input.find_first_of("*?[") != std::string::npos && !fs::exists(input, error)) {
-      glob_t matches{};
-      if (glob(input.c_str(), 0, nullptr, &matches) == 0)
-        for (std::size_t i = 0; i < matches.gl_pathc; ++i)
-          files.push_back(matches.gl_pathv[i]);
-      else
-        files.push_back(input);
-      globfree(&matches);
-    }
-    else
-      files.push_back(input);
-  }
-  return files;
-}
 
 std::string
 vectorJson(const Eigen::Vector3f& v)

@@ -1,6 +1,7 @@
 // pcl_grasp_viewer: headless PNG figures (OpenCV only, no display): one object with its roles and
 // grasp in four views, a sheet of many objects, or a confusion matrix of pcl_grasp_eval's output.
 #include "app_main.h"
+#include "input_files.h"
 
 #include <pcl_grasp/dataset_manifest.h>
 #include <pcl_grasp/errors.h>
@@ -35,6 +36,7 @@ namespace fs = std::filesystem;
 namespace po = boost::program_options;
 using pcl_grasp::InputError;
 using pcl_grasp::ParameterError;
+using pcl_grasp_apps::expandInputs;
 
 constexpr const char* kApp = "pcl_grasp_viewer";
 constexpr std::size_t kMaxPoints = 100000000;
@@ -68,37 +70,6 @@ struct Runner
   }
 };
 
-bool
-isObjectFile(const fs::path& path)
-{
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension == ".pcd" || extension == ".ply" || extension == ".obj" ||
-         extension == ".stl" || extension == ".off";
-}
-
-/** Folders become their object files (recursively, sorted); anything else is kept as given. */
-std::vector<std::string>
-expandInputs(const std::vector<std::string>& inputs)
-{
-  std::vector<std::string> files;
-  for (const auto& input : inputs) {
-    std::error_code error;
-    if (!fs::is_directory(input, error)) {
-      files.push_back(input);
-      continue;
-    }
-    std::vector<std::string> found;
-    for (fs::recursive_directory_iterator it(input, error), end; !error && it != end;
-         it.increment(error))
-      if (it->is_regular_file(error) && isObjectFile(it->path()))
-        found.push_back(it->path().string());
-    std::sort(found.begin(), found.end());
-    files.insert(files.end(), found.begin(), found.end());
-  }
-  return files;
-}
 
 /** Fails before the long work if the output's folder does not exist. */
 void

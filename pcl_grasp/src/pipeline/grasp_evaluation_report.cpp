@@ -1,4 +1,5 @@
 // The tables, JSON and Markdown of a GraspEvaluation.
+#include <pcl_grasp/io/json_writer.h>
 #include <pcl_grasp/pipeline/grasp_evaluation.h>
 
 #include <cmath>
@@ -16,48 +17,9 @@ const std::vector<std::string> kReasons = {"collision",    "contact",        "wi
                                            "antipodal",    "planner_infeasible", "no_grasp",
                                            "pipeline_error", "checker_error"};
 
-std::string
-jsonString(const std::string& text)
-{
-  std::string out = "\"";
-  for (const unsigned char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    }
-    else if (c == '\n')
-      out += "\\n";
-    else if (c < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
-      out += buffer;
-    }
-    else
-      out += static_cast<char>(c);
-  }
-  return out + "\"";
-}
-
-/** Locale-independent, null for NaN and infinity. */
-std::string
-jsonNumber(double value, int digits = 6)
-{
-  if (!std::isfinite(value))
-    return "null";
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-  std::string text = buffer;
-  for (auto& c : text)
-    if (c == ',')
-      c = '.';
-  return text;
-}
-
-std::string
-jsonBool(bool value)
-{
-  return value ? "true" : "false";
-}
+using io::jsonBool;
+using io::jsonNumber;
+using io::jsonString;
 
 std::string
 rateJson(const GraspRate& rate)
