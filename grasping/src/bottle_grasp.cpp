@@ -32,6 +32,10 @@ BottleGrasp::BottleGrasp(const Parameters& parameters) : parameters_(parameters)
     throw ParameterError("BottleGrasp: max_depth_fraction (" +
                          grasp_detail::text(parameters.max_depth_fraction) +
                          ") must lie in (0, 1]");
+  if (!(parameters.view_clearance >= 0.f && std::isfinite(parameters.view_clearance)))
+    throw ParameterError("BottleGrasp: view_clearance (" +
+                         grasp_detail::text(parameters.view_clearance) +
+                         ") must be finite and >= 0");
 }
 
 namespace
@@ -91,9 +95,11 @@ BottleGrasp::estimate(const GraspRequest& request)
     throw InputError(estimator + ": fewer than 2 points within " + text(half_slab) +
                      " of the grasp height " + text(grasp.position.z()));
 
+  bool from_sensor = false;
   Eigen::Vector3f approach = Eigen::Vector3f::Zero();
   if (parameters_.use_sensor_origin && request.sensor_origin) {
     approach = horizontal(grasp.position - *request.sensor_origin);
+    from_sensor = !approach.isZero();
     if (approach.isZero())
       grasp.warnings.push_back(estimator +
                                ": the sensor is straight above the object; approached from the "
@@ -132,6 +138,8 @@ BottleGrasp::estimate(const GraspRequest& request)
   checkOpening(grasp, request.gripper, "the object");
   if (!grasp.feasible)
     grasp.score = 0.f;
+  else if (body && from_sensor)
+    grasp.width = std::min(grasp.width + parameters_.view_clearance, request.gripper.max_opening);
   return grasp;
 }
 

@@ -121,9 +121,33 @@ TEST(BottleGrasp, BodyPlacementCentresAOneSidedView)
   r.sensor_origin = Eigen::Vector3f(0.f, -1.f, 0.3f);
   const Grasp grasp = BottleGrasp().estimate(r);
   EXPECT_LT(std::hypot(grasp.position.x(), grasp.position.y()), 0.002);
-  EXPECT_NEAR(grasp.width, 2.f * bottle.body_radius, 0.003f);
+  // The view's width (the diameter across the line of sight) plus view_clearance: the far side
+  // is not seen.
+  EXPECT_NEAR(grasp.width, 2.f * bottle.body_radius + BottleGrasp::Parameters{}.view_clearance,
+              0.003f);
   const Grasp paper = BottleGrasp(BottleGrasp::paperParameters()).estimate(r);
   EXPECT_GT(-paper.position.y(), 0.01f);
+  EXPECT_NEAR(paper.width, 2.f * bottle.body_radius, 0.003f);
+}
+
+TEST(BottleGrasp, ViewClearanceStopsAtTheMaximumOpeningAndIsValidated)
+{
+  // A 40 mm body seen from the sensor: width 40 mm + 30 mm clearance would exceed a 60 mm
+  // gripper, so it stops at 60 mm; a negative clearance is refused.
+  pcl_grasp::synthetic::BottleParameters bottle;
+  bottle.body_radius = 0.02f;
+  bottle.neck_radius = 0.01f;
+  const auto object = alignedSample(pcl_grasp::synthetic::makeBottle(bottle));
+  GraspRequest r = request(object.cloud);
+  r.sensor_origin = Eigen::Vector3f(0.f, -1.f, 0.3f);
+  r.gripper.max_opening = 0.06f;
+  BottleGrasp::Parameters p;
+  p.view_clearance = 0.03f;
+  const Grasp grasp = BottleGrasp(p).estimate(r);
+  EXPECT_TRUE(grasp.feasible);
+  EXPECT_FLOAT_EQ(grasp.width, 0.06f);
+  p.view_clearance = -0.001f;
+  EXPECT_THROW(BottleGrasp{p}, pcl_grasp::ParameterError);
 }
 
 TEST(BottleGrasp, MidHeightOption)

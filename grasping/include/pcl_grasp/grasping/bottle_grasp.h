@@ -76,6 +76,11 @@ public:
      * leaves the palm clear when the pads hold the object 10 mm from the fingertips, and keeps
      * the contact normals of an 85 mm round body within 26 degrees of the closing direction. */
     float max_depth_fraction = 0.6f;
+    /** Placement::body, approached from the sensor (a single view): added to the width, up to
+     * the gripper's max_opening, m, >= 0. The view does not show the body's far side, so the
+     * width it measures is a lower bound (a glass widening just above the grasp, hidden from a
+     * camera above the table); the handle strategies' bar_clearance does the same. */
+    float view_clearance = 0.01f;
   };
 
   /** The paper's rule as written: Placement::centroid, the other fields at their defaults. */
