@@ -1,6 +1,7 @@
 // pcl_grasp_classify: object files in, one JSON line (or a table row) per file out: the class,
 // the margins, the grasp in the file's frame, and the time of each pipeline stage.
 #include "app_main.h"
+#include "command_line.h"
 #include "input_files.h"
 #include "json.h"
 #include "progress_bar.h"
@@ -175,20 +176,9 @@ run(int argc, char** argv)
     ("format", po::value(&format)->default_value(format), "json (one object per line) or table")
     ("quiet,q", po::bool_switch(&quiet), "no progress bar");
   // clang-format on
-  po::options_description hidden;
-  hidden.add_options()("input", po::value(&inputs));
-  po::options_description all_options;
-  all_options.add(visible).add(hidden);
-  po::positional_options_description positional;
-  positional.add("input", -1);
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(all_options).positional(positional).run(),
-            vm);
-  if (vm.count("help")) {
-    std::cout << visible << std::endl;
+  if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "input", po::value(&inputs), -1, vm))
     return 0;
-  }
-  po::notify(vm);
   if (format != "json" && format != "table")
     throw ParameterError("--format must be json or table, got '" + format + "'");
   if (points == 0 || points > kMaxPoints)

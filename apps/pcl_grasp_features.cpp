@@ -1,5 +1,6 @@
 // pcl_grasp_features: object files in, one CSV row of signature values per file out.
 #include "app_main.h"
+#include "command_line.h"
 
 #include <pcl_grasp/dataset_manifest.h>
 #include <pcl_grasp/errors.h>
@@ -123,20 +124,9 @@ run(int argc, char** argv)
     ("manifest", po::value(&manifest), "take the files from a dataset manifest (TSV)")
     ("include-broken", po::bool_switch(&include_broken), "with --manifest: also broken rows");
   // clang-format on
-  po::options_description hidden;
-  hidden.add_options()("file", po::value(&files));
-  po::options_description all_options;
-  all_options.add(visible).add(hidden);
-  po::positional_options_description positional;
-  positional.add("file", -1);
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(all_options).positional(positional).run(),
-            vm);
-  if (vm.count("help")) {
-    std::cout << visible << std::endl;
+  if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "file", po::value(&files), -1, vm))
     return 0;
-  }
-  po::notify(vm);
   if (vm.count("list-signatures")) {
     for (const auto& name : pcl_grasp::signatureEstimatorNames())
       std::cout << name << '\n';

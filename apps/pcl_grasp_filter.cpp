@@ -1,5 +1,6 @@
 // Loads an object file, runs the filter stages and prints what each one left.
 #include "app_main.h"
+#include "command_line.h"
 #include "save_cloud.h"
 
 #include <pcl_grasp/errors.h>
@@ -93,19 +94,9 @@ main(int argc, char** argv)
         "upright alignment: base on z = 0, centre on the Z axis, principal horizontal axis to X")(
         "principal-axes", po::bool_switch(&principal_axes),
         "PCA alignment (major axis to X, minor to Z) for clouds whose up is unknown");
-    po::options_description hidden;
-    hidden.add_options()("input", po::value(&input));
-    po::positional_options_description positional;
-    positional.add("input", 1);
-    po::options_description all;
-    all.add(options).add(hidden);
     po::variables_map vm;
-    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
-    if (vm.count("help")) {
-      std::cout << options << std::endl;
+    if (!pcl_grasp_apps::parseCommandLine(argc, argv, options, "input", po::value(&input), 1, vm))
       return 0;
-    }
-    po::notify(vm);
     if (input.empty())
       throw pcl_grasp::ParameterError("no input file given (see --help)");
 

@@ -1,5 +1,6 @@
 // pcl_grasp_generate: writes synthetic household objects as watertight PLY meshes.
 #include "app_main.h"
+#include "command_line.h"
 
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/io/ply_writer.h>
@@ -46,21 +47,10 @@ run(int argc, char** argv)
     ("list", "print the known kinds, one per line")
     ("all", po::value(&all_dir), "write every kind as DIR/<kind>.ply");
   // clang-format on
-  po::options_description hidden;
-  hidden.add_options()("kind", po::value(&kind));
-  po::options_description all_options;
-  all_options.add(visible).add(hidden);
-  po::positional_options_description positional;
-  positional.add("kind", 1);
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(all_options).positional(positional).run(),
-            vm);
-  po::notify(vm);
-
-  if (vm.count("help")) {
-    std::cout << visible << std::endl;
+  if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "kind", po::value(&kind), 1, vm))
     return 0;
-  }
+
   if (vm.count("list")) {
     for (const auto& k : pcl_grasp::synthetic::objectKinds())
       std::cout << k << '\n';

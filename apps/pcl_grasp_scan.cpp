@@ -1,5 +1,6 @@
 // pcl_grasp_scan: a mesh in, a full surface sample or N partial depth-camera views out, as PCD.
 #include "app_main.h"
+#include "command_line.h"
 #include "save_cloud.h"
 
 #include <pcl_grasp/errors.h>
@@ -202,20 +203,9 @@ run(int argc, char** argv)
      "views: nearest measurable depth (m)")
     ("max-depth", po::value(&camera.max_depth_m)->default_value(camera.max_depth_m),
      "views: farthest measurable depth (m)");
-  po::options_description hidden;
-  hidden.add_options()("input", po::value(&input));
-  po::options_description all_options;
-  all_options.add(visible).add(hidden);
-  po::positional_options_description positional;
-  positional.add("input", 1);
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(all_options).positional(positional).run(),
-            vm);
-  if (vm.count("help")) {
-    std::cout << visible << std::endl;
+  if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "input", po::value(&input), 1, vm))
     return 0;
-  }
-  po::notify(vm);
 
   if (input.empty())
     throw ParameterError("no input mesh given (see --help)");

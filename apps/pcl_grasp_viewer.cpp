@@ -1,6 +1,7 @@
 // pcl_grasp_viewer: headless PNG figures (OpenCV only, no display): one object with its roles and
 // grasp in four views, a sheet of many objects, or a confusion matrix of pcl_grasp_eval's output.
 #include "app_main.h"
+#include "command_line.h"
 #include "input_files.h"
 
 #include <pcl_grasp/dataset_manifest.h>
@@ -352,20 +353,9 @@ run(int argc, char** argv)
     ("no-timings", po::bool_switch(&no_timings),
      "leave the stage times out of the caption (for images that must not change between runs)");
   // clang-format on
-  po::options_description hidden;
-  hidden.add_options()("input", po::value(&inputs));
-  po::options_description all_options;
-  all_options.add(visible).add(hidden);
-  po::positional_options_description positional;
-  positional.add("input", -1);
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(all_options).positional(positional).run(),
-            vm);
-  if (vm.count("help")) {
-    std::cout << visible << std::endl;
+  if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "input", po::value(&inputs), -1, vm))
     return 0;
-  }
-  po::notify(vm);
   std::optional<int> width, height;
   if (vm.count("width"))
     width = vm["width"].as<int>();
