@@ -14,9 +14,6 @@
 #include <pcl_grasp/features/shape_signature_estimation.h>
 #include <pcl_grasp/features/signature_estimator.h>
 #include <pcl_grasp/features/taper_estimation.h>
-#include <pcl_grasp/filters/mesh_sampler.h>
-#include <pcl_grasp/filters/upright_alignment.h>
-#include <pcl_grasp/synthetic/household_objects.h>
 
 #include <pcl/common/common.h>
 #include <pcl/features/esf.h>
@@ -24,6 +21,8 @@
 #include <pcl/features/vfh.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
+
+#include "bench_support.h"
 
 #include <benchmark/benchmark.h>
 
@@ -33,40 +32,13 @@
 
 namespace
 {
-using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+using pcl_grasp_bench::Cloud;
 
-/** A surface sample of the generated mug with n points (seed 7 or 8), stood upright with its yaw
- * normalised, as the features expect it (cached: setup is not timed). */
-const Cloud::ConstPtr&
-alignedMug(std::int64_t n, std::uint32_t seed = 7)
-{
-  static const auto mesh =
-      std::make_shared<const pcl_grasp::TriangleMesh>(pcl_grasp::synthetic::makeObject("mug"));
-  static std::map<std::pair<std::int64_t, std::uint32_t>, Cloud::ConstPtr> cache;
-  auto& cloud = cache[{n, seed}];
-  if (!cloud) {
-    pcl_grasp::MeshSampler sampler;
-    sampler.setInputMesh(mesh);
-    sampler.setParameters({static_cast<std::size_t>(n), seed});
-    auto sampled = std::make_shared<Cloud>();
-    sampler.sample(*sampled);
-    pcl_grasp::UprightAlignment<pcl::PointXYZ> align;
-    pcl_grasp::UprightAlignmentParameters p;
-    p.normalize_yaw = true;
-    align.setParameters(p);
-    align.setInputCloud(sampled);
-    auto aligned = std::make_shared<Cloud>();
-    align.filter(*aligned);
-    cloud = aligned;
-  }
-  return cloud;
-}
-
-/** The two inputs a timed loop alternates between. */
+/** The generated mug, as the features get it, alternating two samples (bench_support.h). */
 std::array<Cloud::ConstPtr, 2>
 alignedMugs(std::int64_t n)
 {
-  return {alignedMug(n, 7), alignedMug(n, 8)};
+  return pcl_grasp_bench::alignedObjects("mug", n);
 }
 
 /** The normals' search radius: 3% of the cloud's bounding-box diagonal (5 mm on the mug). */
@@ -254,18 +226,7 @@ BM_PclVfhWithNormals(benchmark::State& state)
   std::size_t call = 0;
   for (auto _ : state) {
     const auto& input = inputs[call++ % 2];
-    auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
-    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> normal_estimation;
-    normal_estimation.setInputCloud(input);
-    normal_estimation.setSearchMethod(tree);
-    normal_estimation.setRadiusSearch(radius);
-    auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
-    normal_estimation.compute(*normals);
-    pcl::VFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::VFHSignature308> vfh;
-    vfh.setInputCloud(input);
-    vfh.setInputNormals(normals);
-    vfh.setSearchMethod(tree);
-    vfh.compute(output);
+    pcl_grasp_bench::computeVfhWithNormals(input, radius, output);
     benchmark::DoNotOptimize(output.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));

@@ -13,6 +13,8 @@
 
 #include <pcl/point_types.h>
 
+#include "bench_support.h"
+
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -24,40 +26,9 @@
 
 namespace
 {
-using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+using pcl_grasp_bench::Cloud;
 
-/** A surface sample of the generated object with n points (seed 7 or 8), stood upright with its
- * yaw normalised: the frame the estimators get from the pipeline (cached: setup is not timed). */
-const Cloud::ConstPtr&
-alignedObject(const std::string& kind, std::int64_t n, std::uint32_t seed)
-{
-  static std::map<std::tuple<std::string, std::int64_t, std::uint32_t>, Cloud::ConstPtr> cache;
-  auto& cloud = cache[{kind, n, seed}];
-  if (!cloud) {
-    pcl_grasp::MeshSampler sampler;
-    sampler.setInputMesh(
-        std::make_shared<const pcl_grasp::TriangleMesh>(pcl_grasp::synthetic::makeObject(kind)));
-    sampler.setParameters({static_cast<std::size_t>(n), seed});
-    auto sampled = std::make_shared<Cloud>();
-    sampler.sample(*sampled);
-    pcl_grasp::UprightAlignment<pcl::PointXYZ> align;
-    pcl_grasp::UprightAlignmentParameters p;
-    p.normalize_yaw = true;
-    align.setParameters(p);
-    align.setInputCloud(sampled);
-    auto aligned = std::make_shared<Cloud>();
-    align.filter(*aligned);
-    cloud = aligned;
-  }
-  return cloud;
-}
-
-/** The two inputs a timed loop alternates between. */
-std::array<Cloud::ConstPtr, 2>
-alignedObjects(const std::string& kind, std::int64_t n)
-{
-  return {alignedObject(kind, n, 7), alignedObject(kind, n, 8)};
-}
+using pcl_grasp_bench::alignedObjects;
 
 void
 sizes(benchmark::internal::Benchmark* b)

@@ -13,17 +13,15 @@
 // Every timed loop alternates between two samples of the same size (seeds 7 and 8), as a stream of
 // views would, so that no run can reuse what the run before it computed on the same points.
 #include <pcl_grasp/features/vfh_signature_estimator.h>
-#include <pcl_grasp/filters/mesh_sampler.h>
 #include <pcl_grasp/pipeline/pipeline.h>
 #include <pcl_grasp/pipeline/pipeline_config.h>
 #include <pcl_grasp/synthetic/household_objects.h>
 
 #include <pcl/common/common.h>
 #include <pcl/features/esf.h>
-#include <pcl/features/normal_3d.h>
-#include <pcl/features/vfh.h>
 #include <pcl/point_types.h>
-#include <pcl/search/kdtree.h>
+
+#include "bench_support.h"
 
 #include <benchmark/benchmark.h>
 
@@ -39,7 +37,7 @@
 
 namespace
 {
-using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+using pcl_grasp_bench::Cloud;
 
 const std::vector<std::string> kObjects = {"mug", "bottle", "bowl"};
 const std::vector<std::int64_t> kSizes = {1000, 10000, 100000, 1000000};
@@ -48,31 +46,7 @@ const std::vector<std::int64_t> kSizes = {1000, 10000, 100000, 1000000};
  * here (about 45 min at 1M). It stops at this size. */
 constexpr std::int64_t kMaxVfhSize = 10000;
 
-/** A surface sample of the generated object with n points (seed 7 or 8), as it stands on the
- * table (+Z up, the pipeline's input frame; cached: setup is not timed). */
-const Cloud::ConstPtr&
-objectCloud(const std::string& kind, std::int64_t n, std::uint32_t seed)
-{
-  static std::map<std::tuple<std::string, std::int64_t, std::uint32_t>, Cloud::ConstPtr> cache;
-  auto& cloud = cache[{kind, n, seed}];
-  if (!cloud) {
-    pcl_grasp::MeshSampler sampler;
-    sampler.setInputMesh(
-        std::make_shared<const pcl_grasp::TriangleMesh>(pcl_grasp::synthetic::makeObject(kind)));
-    sampler.setParameters({static_cast<std::size_t>(n), seed});
-    auto sampled = std::make_shared<Cloud>();
-    sampler.sample(*sampled);
-    cloud = sampled;
-  }
-  return cloud;
-}
-
-/** The two inputs a timed loop alternates between. */
-std::array<Cloud::ConstPtr, 2>
-objectClouds(const std::string& kind, std::int64_t n)
-{
-  return {objectCloud(kind, n, 7), objectCloud(kind, n, 8)};
-}
+using pcl_grasp_bench::sampledObjects;
 
 /** models/default/pipeline.yaml, with or without its outlier-removal stage. */
 pcl_grasp::PipelineConfig
@@ -103,7 +77,7 @@ void
 BM_Pipeline(benchmark::State& state, bool with_outlier_removal, const std::string& kind)
 {
   auto& p = pipeline(with_outlier_removal);
-  const auto inputs = objectClouds(kind, state.range(0));
+  const auto inputs = sampledObjects(kind, state.range(0));
   pcl_grasp::PipelineResult result;
   try {
     for (const auto& input : inputs)
@@ -135,7 +109,7 @@ BM_Pipeline(benchmark::State& state, bool with_outlier_removal, const std::strin
 void
 BM_PclEsf(benchmark::State& state, const std::string& kind)
 {
-  const auto inputs = objectClouds(kind, state.range(0));
+  const auto inputs = sampledObjects(kind, state.range(0));
   std::array<pcl::ESFEstimation<pcl::PointXYZ, pcl::ESFSignature640>, 2> esf;
   for (std::size_t i = 0; i < 2; ++i)
     esf[i].setInputCloud(inputs[i]);
@@ -154,7 +128,7 @@ BM_PclEsf(benchmark::State& state, const std::string& kind)
 void
 BM_PclVfhWithNormals(benchmark::State& state, const std::string& kind)
 {
-  const auto inputs = objectClouds(kind, state.range(0));
+  const auto inputs = sampledObjects(kind, state.range(0));
   pcl::PointXYZ min_pt, max_pt;
   pcl::getMinMax3D(*inputs[0], min_pt, max_pt);
   const double radius = pcl_grasp::VfhSignatureParameters{}.normal_radius_fraction *
@@ -163,18 +137,7 @@ BM_PclVfhWithNormals(benchmark::State& state, const std::string& kind)
   std::size_t call = 0;
   for (auto _ : state) {
     const auto& input = inputs[call++ % 2];
-    auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
-    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> normal_estimation;
-    normal_estimation.setInputCloud(input);
-    normal_estimation.setSearchMethod(tree);
-    normal_estimation.setRadiusSearch(radius);
-    auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
-    normal_estimation.compute(*normals);
-    pcl::VFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::VFHSignature308> vfh;
-    vfh.setInputCloud(input);
-    vfh.setInputNormals(normals);
-    vfh.setSearchMethod(tree);
-    vfh.compute(output);
+    pcl_grasp_bench::computeVfhWithNormals(input, radius, output);
     benchmark::DoNotOptimize(output.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
