@@ -548,6 +548,23 @@ uniform(std::mt19937& rng, double lo, double hi)
   return {u(rng), u(rng), u(rng)};
 }
 
+/** The mesh's triangles in double precision and the tree over their bounds, as setMesh builds
+ * them. */
+void
+indexTriangles(const TriangleMesh& mesh, std::vector<Triangle>& triangles,
+               pcl_grasp::quality_detail::TriangleTree& tree)
+{
+  std::vector<Eigen::Vector3f> lo, hi;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3f a = mesh.vertices[t[0]], b = mesh.vertices[t[1]],
+                          c = mesh.vertices[t[2]];
+    triangles.push_back({a.cast<double>(), b.cast<double>(), c.cast<double>()});
+    lo.push_back(a.cwiseMin(b).cwiseMin(c));
+    hi.push_back(a.cwiseMax(b).cwiseMax(c));
+  }
+  tree.build(lo, hi);
+}
+
 /** A random rotation (from a random unit quaternion). */
 Eigen::Matrix3d
 randomRotation(std::mt19937& rng)
@@ -581,16 +598,8 @@ TEST(GraspQualityGeometry, TreeFindsWhatBruteForceFinds)
   // A fine sphere (30k triangles); boxes of gripper sizes, turned and placed at random.
   const TriangleMesh mesh = pcl_grasp::synthetic::makeSphere(0.04f, 150, 100);
   std::vector<Triangle> triangles;
-  std::vector<Eigen::Vector3f> lo, hi;
-  for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3f a = mesh.vertices[t[0]], b = mesh.vertices[t[1]],
-                          c = mesh.vertices[t[2]];
-    triangles.push_back({a.cast<double>(), b.cast<double>(), c.cast<double>()});
-    lo.push_back(a.cwiseMin(b).cwiseMin(c));
-    hi.push_back(a.cwiseMax(b).cwiseMax(c));
-  }
   pcl_grasp::quality_detail::TriangleTree tree;
-  tree.build(lo, hi);
+  indexTriangles(mesh, triangles, tree);
 
   std::mt19937 rng(3);
   int hits = 0;
@@ -644,16 +653,8 @@ TEST(GraspQualityGeometry, RayParityTellsInsideFromOutside)
 {
   const TriangleMesh mesh = pcl_grasp::synthetic::makeSphere(0.04f, 24, 12);
   std::vector<Triangle> triangles;
-  std::vector<Eigen::Vector3f> lo, hi;
-  for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3f a = mesh.vertices[t[0]], b = mesh.vertices[t[1]],
-                          c = mesh.vertices[t[2]];
-    triangles.push_back({a.cast<double>(), b.cast<double>(), c.cast<double>()});
-    lo.push_back(a.cwiseMin(b).cwiseMin(c));
-    hi.push_back(a.cwiseMax(b).cwiseMax(c));
-  }
   pcl_grasp::quality_detail::TriangleTree tree;
-  tree.build(lo, hi);
+  indexTriangles(mesh, triangles, tree);
   const Eigen::Vector3d direction = Eigen::Vector3d(0.5773, 0.6234, 0.5272).normalized();
   auto crossings = [&](const Eigen::Vector3d& point) {
     int count = 0;
