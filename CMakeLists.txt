@@ -20,6 +20,8 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+include(cmake/pcl_grasp_sanitizers.cmake)
+
 include(GNUInstallDirs)
 # Installed apps and libraries find the project's own shared libraries without LD_LIBRARY_PATH.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

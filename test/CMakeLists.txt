@@ -30,3 +30,4 @@ foreach(source ${test_sources})
 endforeach()
 
 add_subdirectory(install)
+add_subdirectory(fuzz)

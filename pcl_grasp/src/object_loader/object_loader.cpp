@@ -4,7 +4,10 @@
 
 #define PCL_GRASP_INSTANTIATE_LOAD_OBJECT(T)                                                       \
   template pcl::PointCloud<T>::Ptr pcl_grasp::io::loadObject<T>(                                   \
-      const std::string&, const pcl_grasp::io::LoadOptions&, pcl_grasp::io::LoadReport*);
+      const std::string&, const pcl_grasp::io::LoadOptions&, pcl_grasp::io::LoadReport*);      \
+  template pcl::PointCloud<T>::Ptr pcl_grasp::io::loadObjectFromBuffer<T>(                         \
+      const std::string&, pcl_grasp::io::FileFormat, const std::string&,                           \
+      const pcl_grasp::io::LoadOptions&, pcl_grasp::io::LoadReport*);
 
 PCL_GRASP_INSTANTIATE_LOAD_OBJECT(pcl::PointXYZ)
 PCL_GRASP_INSTANTIATE_LOAD_OBJECT(pcl::PointXYZRGB)

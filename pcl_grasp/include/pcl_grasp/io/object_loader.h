@@ -34,5 +34,12 @@ template <typename PointT>
 typename pcl::PointCloud<PointT>::Ptr
 loadObject(const std::string& path, const LoadOptions& options = {}, LoadReport* report = nullptr);
 
+/** loadObject on bytes already in memory (e.g. received over a network, or from a fuzzer); name
+ * is used in messages only. Throws InputError "<name>: ..." as loadObject does. */
+template <typename PointT>
+typename pcl::PointCloud<PointT>::Ptr
+loadObjectFromBuffer(const std::string& bytes, FileFormat format, const std::string& name,
+                     const LoadOptions& options = {}, LoadReport* report = nullptr);
+
 }  // namespace io
 }  // namespace pcl_grasp

@@ -48,14 +48,14 @@ setColor(PointT& point, const Eigen::Vector3f& rgb)
   point.g = static_cast<std::uint8_t>(std::lround(std::clamp(rgb[1], 0.f, 255.f)));
   point.b = static_cast<std::uint8_t>(std::lround(std::clamp(rgb[2], 0.f, 255.f)));
 }
-}  // namespace detail
 
+/** The cloud of a geometry just read: transformed, and sampled if it is a mesh; name (the path)
+ * prefixes errors. */
 template <typename PointT>
 typename pcl::PointCloud<PointT>::Ptr
-loadObject(const std::string& path, const LoadOptions& options, LoadReport* report)
+cloudFromGeometry(Geometry geometry, const std::string& name, const LoadOptions& options,
+                  LoadReport* report)
 {
-  validateLoadOptions(options);
-  Geometry geometry = readGeometry(path, options.limits);
   transformGeometry(geometry, options);
 
   auto cloud = std::make_shared<pcl::PointCloud<PointT>>();
@@ -86,7 +86,7 @@ loadObject(const std::string& path, const LoadOptions& options, LoadReport* repo
       sampler.sample(*cloud);
     }
     catch (const InputError& e) {
-      throw InputError(path + ": " + e.what());  // e.g. a mesh whose triangles all have zero area
+      throw InputError(name + ": " + e.what());  // e.g. a mesh whose triangles all have zero area
     }
     if constexpr (pcl::traits::has_color_v<PointT>) {
       if (need_colors) {
@@ -129,6 +129,26 @@ loadObject(const std::string& path, const LoadOptions& options, LoadReport* repo
   if (report)
     *report = info;
   return cloud;
+}
+}  // namespace detail
+
+template <typename PointT>
+typename pcl::PointCloud<PointT>::Ptr
+loadObject(const std::string& path, const LoadOptions& options, LoadReport* report)
+{
+  validateLoadOptions(options);
+  return detail::cloudFromGeometry<PointT>(readGeometry(path, options.limits), path, options,
+                                           report);
+}
+
+template <typename PointT>
+typename pcl::PointCloud<PointT>::Ptr
+loadObjectFromBuffer(const std::string& bytes, FileFormat format, const std::string& name,
+                     const LoadOptions& options, LoadReport* report)
+{
+  validateLoadOptions(options);
+  return detail::cloudFromGeometry<PointT>(
+      readGeometryFromBuffer(bytes, format, name, options.limits), name, options, report);
 }
 
 }  // namespace io
