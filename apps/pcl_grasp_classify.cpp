@@ -5,6 +5,7 @@
 #include "input_files.h"
 #include "json.h"
 #include "progress_bar.h"
+#include "read_limits_options.h"
 
 #include <pcl_grasp/dataset_manifest.h>
 #include <pcl_grasp/errors.h>
@@ -39,7 +40,7 @@ using pcl_grasp_apps::jsonNumber;
 using pcl_grasp_apps::jsonString;
 
 constexpr const char* kApp = "pcl_grasp_classify";
-constexpr std::size_t kMaxPoints = 100000000;
+constexpr std::size_t kMaxPoints = 10000000;  // the pipeline's default max_input_points
 constexpr std::size_t kProgressMinFiles = 10;
 
 struct Job
@@ -147,6 +148,7 @@ run(int argc, char** argv)
   std::string config_path, model, up = "+Z", units = "m", format = "json", manifest;
   std::size_t points = 5000;
   bool quiet = false;
+  pcl_grasp::io::ReadLimits limits;
 
   po::options_description visible(
       "Usage: pcl_grasp_classify [options] FILE|FOLDER|GLOB...\n"
@@ -176,6 +178,7 @@ run(int argc, char** argv)
     ("format", po::value(&format)->default_value(format), "json (one object per line) or table")
     ("quiet,q", po::bool_switch(&quiet), "no progress bar");
   // clang-format on
+  pcl_grasp_apps::addReadLimitOptions(visible, limits);
   po::variables_map vm;
   if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "input", po::value(&inputs), -1, vm))
     return 0;
@@ -191,6 +194,7 @@ run(int argc, char** argv)
   pcl_grasp::io::LoadOptions load;
   load.mesh_points = points;
   load.scale_to_m = pcl_grasp::io::parseUnitScale(units);
+  load.limits = limits;
   pcl_grasp::io::validateLoadOptions(load);
   // The up axis goes to the alignment rather than the loader, so that the grasp comes out in the
   // file's own frame.
@@ -216,8 +220,12 @@ run(int argc, char** argv)
   else
     for (const auto& file : expandInputs(inputs))
       jobs.push_back({file, file, load.scale_to_m, config.alignment.up, ""});
-  if (jobs.empty())
-    throw pcl_grasp::InputError("no object files found in the inputs given");
+  if (jobs.empty()) {
+    std::string given = manifest;
+    for (const auto& input : inputs)
+      given += (given.empty() ? "" : ", ") + input;
+    throw pcl_grasp::InputError(given + ": no object files (.pcd .ply .obj .stl .off) found");
+  }
   // The bar only when it cannot interleave with the results on the same terminal.
   pcl_grasp_apps::ProgressBar progress(!quiet && jobs.size() >= kProgressMinFiles &&
                                        isatty(STDERR_FILENO) && !isatty(STDOUT_FILENO));
@@ -234,8 +242,13 @@ run(int argc, char** argv)
       pcl_grasp::UprightAlignmentParameters alignment = config.alignment;
       alignment.up = job.up;
       pipeline.setAlignment(alignment);
-      const auto cloud = pcl_grasp::io::loadObject<pcl::PointXYZ>(job.path, load);
-      const pcl_grasp::PipelineResult result = pipeline.run(cloud);
+      pcl_grasp::io::LoadReport report;
+      const auto cloud = pcl_grasp::io::loadObject<pcl::PointXYZ>(job.path, load, &report);
+      pcl_grasp::PipelineResult result = pipeline.run(cloud);
+      if (report.dropped_non_finite > 0)
+        result.warnings.insert(result.warnings.begin(),
+                               std::to_string(report.dropped_non_finite) +
+                                   " points with a NaN or infinite coordinate were dropped");
       std::cout << (format == "json" ? resultJson(job, result) : tableRow(file, result)) << '\n';
       ++ok;
       ++per_class[result.label];

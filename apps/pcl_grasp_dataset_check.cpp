@@ -1,6 +1,7 @@
 // Loads every object of a dataset manifest with the row's rotation and scale, and reports how many
 // load, how long it took, which fail and why, and whether the loaded size matches the manifest.
 #include "app_main.h"
+#include "read_limits_options.h"
 
 #include <pcl_grasp/dataset_manifest.h>
 #include <pcl_grasp/errors.h>
@@ -57,6 +58,7 @@ main(int argc, char** argv)
     std::size_t points = 5000;
     double tolerance = 0.05;
     bool verbose = false;
+    pcl_grasp::io::ReadLimits limits;
     po::options_description options(
         "Usage: pcl_grasp_dataset_check [--manifest PATH] [options]\n"
         "Loads every row of a dataset manifest and reports load time, failures and size checks");
@@ -67,6 +69,7 @@ main(int argc, char** argv)
         "tolerance", po::value(&tolerance)->default_value(tolerance),
         "relative tolerance of the size check against the manifest's height_m and width_m")(
         "verbose,v", po::bool_switch(&verbose), "one line per object");
+    pcl_grasp_apps::addReadLimitOptions(options, limits);
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, options), vm);
     if (vm.count("help")) {
@@ -82,6 +85,7 @@ main(int argc, char** argv)
     for (const auto& entry : entries) {
       pcl_grasp::io::LoadOptions load;
       load.mesh_points = points;
+      load.limits = limits;
       load.rotation = entry.rotation;
       load.scale_to_m = entry.scale_to_m;
       const auto start = std::chrono::steady_clock::now();

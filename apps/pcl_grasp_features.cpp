@@ -1,6 +1,7 @@
 // pcl_grasp_features: object files in, one CSV row of signature values per file out.
 #include "app_main.h"
 #include "command_line.h"
+#include "read_limits_options.h"
 
 #include <pcl_grasp/dataset_manifest.h>
 #include <pcl_grasp/errors.h>
@@ -96,6 +97,7 @@ run(int argc, char** argv)
   std::size_t points = 5000;
   std::uint32_t seed = 0;
   bool include_broken = false;
+  pcl_grasp::io::ReadLimits limits;
 
   po::options_description visible(
       "Usage: pcl_grasp_features [options] FILE...\n"
@@ -124,6 +126,7 @@ run(int argc, char** argv)
     ("manifest", po::value(&manifest), "take the files from a dataset manifest (TSV)")
     ("include-broken", po::bool_switch(&include_broken), "with --manifest: also broken rows");
   // clang-format on
+  pcl_grasp_apps::addReadLimitOptions(visible, limits);
   po::variables_map vm;
   if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "file", po::value(&files), -1, vm))
     return 0;
@@ -138,6 +141,7 @@ run(int argc, char** argv)
   pcl_grasp::io::LoadOptions load;
   load.mesh_points = points;
   load.seed = seed;
+  load.limits = limits;
   std::vector<Job> jobs;
   if (!manifest.empty()) {
     if (!files.empty())

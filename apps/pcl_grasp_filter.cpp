@@ -1,6 +1,7 @@
 // Loads an object file, runs the filter stages and prints what each one left.
 #include "app_main.h"
 #include "command_line.h"
+#include "read_limits_options.h"
 #include "save_cloud.h"
 
 #include <pcl_grasp/errors.h>
@@ -72,6 +73,7 @@ main(int argc, char** argv)
     bool remove_outliers = false, align = false, principal_axes = false;
     int mean_k = 20;
     double stddev = 2.0;
+    pcl_grasp::io::ReadLimits limits;
 
     po::options_description options(
         "Usage: pcl_grasp_filter FILE [options]\n"
@@ -94,6 +96,7 @@ main(int argc, char** argv)
         "upright alignment: base on z = 0, centre on the Z axis, principal horizontal axis to X")(
         "principal-axes", po::bool_switch(&principal_axes),
         "PCA alignment (major axis to X, minor to Z) for clouds whose up is unknown");
+    pcl_grasp_apps::addReadLimitOptions(options, limits);
     po::variables_map vm;
     if (!pcl_grasp_apps::parseCommandLine(argc, argv, options, "input", po::value(&input), 1, vm))
       return 0;
@@ -103,6 +106,7 @@ main(int argc, char** argv)
     pcl_grasp::io::LoadOptions load;
     load.mesh_points = points;
     load.seed = seed;
+    load.limits = limits;
     load.scale_to_m = pcl_grasp::io::parseUnitScale(units);
     load.rotation = rotation.empty() ? pcl_grasp::io::upAxisRotation(up)
                                      : pcl_grasp::io::parseRotation(rotation);

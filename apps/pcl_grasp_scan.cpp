@@ -1,6 +1,7 @@
 // pcl_grasp_scan: a mesh in, a full surface sample or N partial depth-camera views out, as PCD.
 #include "app_main.h"
 #include "command_line.h"
+#include "read_limits_options.h"
 #include "save_cloud.h"
 
 #include <pcl_grasp/errors.h>
@@ -158,6 +159,7 @@ run(int argc, char** argv)
   std::uint32_t seed = 0;
   int views = 0;
   bool normals = false;
+  pcl_grasp::io::ReadLimits limits;
   ViewRange range;
   VirtualScanner::Parameters camera;
   auto& in = camera.intrinsics;
@@ -203,6 +205,7 @@ run(int argc, char** argv)
      "views: nearest measurable depth (m)")
     ("max-depth", po::value(&camera.max_depth_m)->default_value(camera.max_depth_m),
      "views: farthest measurable depth (m)");
+  pcl_grasp_apps::addReadLimitOptions(visible, limits);
   po::variables_map vm;
   if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "input", po::value(&input), 1, vm))
     return 0;
@@ -225,6 +228,7 @@ run(int argc, char** argv)
     throw ParameterError("--points must be in [1, " + std::to_string(kMaxPoints) + "]");
 
   pcl_grasp::io::LoadOptions load;
+  load.limits = limits;
   load.scale_to_m = pcl_grasp::io::parseUnitScale(units);
   load.rotation = rotation.empty() ? pcl_grasp::io::upAxisRotation(up)
                                    : pcl_grasp::io::parseRotation(rotation);

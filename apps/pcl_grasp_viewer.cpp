@@ -3,6 +3,7 @@
 #include "app_main.h"
 #include "command_line.h"
 #include "input_files.h"
+#include "read_limits_options.h"
 
 #include <pcl_grasp/dataset_manifest.h>
 #include <pcl_grasp/errors.h>
@@ -40,7 +41,7 @@ using pcl_grasp::ParameterError;
 using pcl_grasp_apps::expandInputs;
 
 constexpr const char* kApp = "pcl_grasp_viewer";
-constexpr std::size_t kMaxPoints = 100000000;
+constexpr std::size_t kMaxPoints = 10000000;  // the pipeline's default max_input_points
 
 /** One object to load: where, in which units and with which up axis, and its true label. */
 struct Job
@@ -127,6 +128,7 @@ checkGrasp(const Runner& runner, const pcl_grasp::PipelineResult& result,
 {
   pcl_grasp::io::LoadOptions options;
   options.scale_to_m = runner.load.scale_to_m;
+  options.limits = runner.load.limits;
   const pcl_grasp::TriangleMesh mesh = pcl_grasp::io::loadMesh(mesh_path, options);
   if (!result.has_grasp) {
     pcl_grasp::FigureAnnotations annotations;
@@ -217,8 +219,12 @@ drawSheet(Runner& runner, const std::vector<std::string>& inputs, const std::str
       else
         jobs.push_back({file, file, runner.load.scale_to_m, runner.config.alignment.up, ""});
     }
-  if (jobs.empty())
-    throw InputError("no object files found in the inputs given");
+  if (jobs.empty()) {
+    std::string given = manifest;
+    for (const auto& input : inputs)
+      given += (given.empty() ? "" : ", ") + input;
+    throw InputError(given + ": no object files (.pcd .ply .obj .stl .off) found");
+  }
 
   pcl_grasp::ObjectSheet::Parameters parameters;
   parameters.columns = columns;
@@ -296,6 +302,7 @@ run(int argc, char** argv)
   std::size_t points = 5000;
   int columns = 0;
   bool sheet = false, no_timings = false;
+  pcl_grasp::io::ReadLimits limits;
 
   po::options_description visible(
       "Usage:\n"
@@ -353,6 +360,7 @@ run(int argc, char** argv)
     ("no-timings", po::bool_switch(&no_timings),
      "leave the stage times out of the caption (for images that must not change between runs)");
   // clang-format on
+  pcl_grasp_apps::addReadLimitOptions(visible, limits);
   po::variables_map vm;
   if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "input", po::value(&inputs), -1, vm))
     return 0;
@@ -394,6 +402,7 @@ run(int argc, char** argv)
 
   Runner runner;
   runner.load.mesh_points = points;
+  runner.load.limits = limits;
   runner.load.scale_to_m = pcl_grasp::io::parseUnitScale(units);
   pcl_grasp::io::validateLoadOptions(runner.load);
   runner.config = pcl_grasp::loadPipelineConfig(

@@ -29,5 +29,15 @@ foreach(source ${test_sources})
                        PROPERTIES LABELS ${module})
 endforeach()
 
+# The table of bad inputs (docs/hardening.md): runs the built pcl_grasp_classify on each, so it
+# exists only where the apps are built; ctest does not build them, `cmake --build` does.
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET pcl_grasp_apps_marker AND Python3_Interpreter_FOUND)
+  add_test(NAME apps.bad_inputs
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bad_inputs.py --check
+                   --build-dir ${PROJECT_BINARY_DIR})
+  set_tests_properties(apps.bad_inputs PROPERTIES LABELS apps TIMEOUT 900)
+endif()
+
 add_subdirectory(install)
 add_subdirectory(fuzz)

@@ -31,6 +31,9 @@ model: .
 # Uncomment to override the bundle's rejection margin (below it the object is "unknown").
 # rejection_margin: -0.5
 
+# Uncomment to change the most points a cloud may have (larger ones are refused; default 10 million).
+# max_input_points: 10000000
+
 # Grasp strategies per class, tried in order (the first feasible wins), and the gripper (m).
 grasp:
   strategies:

@@ -39,6 +39,8 @@ readManifest(const std::string& manifest_path)
       table.fail(row, "path", "empty");
     e.path = (folder / e.relative_path).lexically_normal().string();
     e.label = get("label");
+    if (e.label.empty())
+      table.fail(row, "label", "empty");
     e.ambiguous = table.flag(row, "ambiguous");
     e.quality = table.hasColumn("quality") ? get("quality") : "ok";
     e.up = get("up");

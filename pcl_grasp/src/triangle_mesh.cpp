@@ -4,6 +4,7 @@
 #include <pcl/conversions.h>
 #include <pcl/point_types.h>
 
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -20,9 +21,15 @@ TriangleMesh::triangleCross(std::size_t i) const
 Eigen::Vector3f
 TriangleMesh::triangleNormal(std::size_t i) const
 {
-  const Eigen::Vector3f c = triangleCross(i);
-  const float n = c.norm();
-  return n > 0.f ? Eigen::Vector3f(c / n) : Eigen::Vector3f::Zero();
+  // In double: for a tiny triangle the float cross product is denormal, and its norm is then too
+  // coarse to give a unit vector (found by fuzz_stl_reader); for a huge one it overflows.
+  const Eigen::Vector3i& t = triangles[i];
+  const Eigen::Vector3d a = vertices[t[0]].cast<double>();
+  const Eigen::Vector3d c =
+      (vertices[t[1]].cast<double>() - a).cross(vertices[t[2]].cast<double>() - a);
+  const double n = c.norm();
+  return n > 0.0 && std::isfinite(n) ? Eigen::Vector3f((c / n).cast<float>())
+                                     : Eigen::Vector3f::Zero();
 }
 
 double

@@ -87,3 +87,13 @@ TEST(DatasetManifest, WrongFieldCountAndBadNumberAreErrors)
   writeFile(dir.file("nan.tsv"), kHeader + "a.ply\tmug\t0\tok\t+Z\t1,0,0,0,1,0,0,0,1\tabc\t1\t\t\t\t\t\t\n");
   EXPECT_NE(expectInputError(dir.file("nan.tsv")).find("scale_to_m"), std::string::npos);
 }
+
+// Found by fuzz_dataset_manifest: a row with an empty label was read as an object of class "".
+TEST(DatasetManifest, EmptyLabelIsAnError)
+{
+  TempDir dir;
+  writeFile(dir.file("m.tsv"), kHeader + "a.ply\t\t0\tok\t+Z\t1,0,0,0,1,0,0,0,1\t1\t1\t\t\t\t\t\t\n");
+  const std::string message = expectInputError(dir.file("m.tsv"));
+  EXPECT_NE(message.find("label"), std::string::npos) << message;
+  EXPECT_NE(message.find("empty"), std::string::npos) << message;
+}

@@ -25,6 +25,18 @@ TEST(TriangleMesh, AreaAndNormalOfARightTriangle)
   EXPECT_DOUBLE_EQ(mesh.surfaceArea(), 0.5);
 }
 
+// Found by fuzz_stl_reader: edges of 1e-11 m gave a denormal float squared norm of the cross product, so
+// the "unit" normal of a sampled point was ~1% too long.
+TEST(TriangleMesh, NormalOfATinyTriangleIsAUnitVector)
+{
+  TriangleMesh mesh;
+  mesh.vertices = {{0, 0, 0}, {1e-11f, 0, 0}, {0, 1.1e-11f, 0}};
+  mesh.triangles = {{0, 1, 2}};
+  ASSERT_GT(mesh.triangleArea(0), 0.f);
+  EXPECT_NEAR(mesh.triangleNormal(0).norm(), 1.f, 1e-6f);
+  EXPECT_TRUE(mesh.triangleNormal(0).isApprox(Eigen::Vector3f::UnitZ()));
+}
+
 TEST(TriangleMesh, MirroringTransformKeepsNormalsOutward)
 {
   TriangleMesh mesh = unitRightTriangle();

@@ -356,6 +356,40 @@ writeModelSeeds(const fs::path& out, const fs::path& source_dir)
                  "meshes/bottle.stl\tbottle\t0\tok\t+Y\t1,0,0,0,0,-1,0,1,0\t0.001\t1\t"
                  "0.2\t0.07\t\tgenerated\tCC0\ta note\n");
 }
+// What pcl_grasp_viewer reads back: a pcl_grasp_classify line and a pcl_grasp_eval --json file,
+// in the shape those apps write them.
+void
+writeRecordSeeds(const fs::path& out)
+{
+  const std::string line =
+      "{\"file\":\"test/data/mug.ply\",\"class\":\"mug\",\"rejected\":false,\"margins\":{"
+      "\"bottle\":-1.23778,\"plate\":-1.08743,\"mug\":1.32053},\"grasp\":{\"position\":["
+      "0.0691933,-9.23258e-06,0.0534573],\"approach\":[-0.999983,-0.00583491,0],\"closing\":["
+      "0.00583491,-0.999983,0],\"width\":0.021953,\"score\":0.921427,\"strategy\":"
+      "\"mug_handle\",\"feasible\":true},\"timings_ms\":{\"voxel_grid\":9.665,"
+      "\"outlier_removal\":57.27,\"alignment\":0.6426,\"signature\":8.191,\"classifier\":"
+      "0.03986,\"grasp\":0.3843,\"total\":76.2},\"warnings\":[],\"points\":{\"input\":5000,"
+      "\"filtered\":3373}}";
+  const Seeds classify{out / "fuzz_classify_record"};
+  classify.write("mug.json", line);
+  classify.write("no_grasp.json",
+                 "{\"file\":\"a.pcd\",\"expected\":\"plate\",\"class\":\"unknown\",\"rejected\":"
+                 "true,\"margins\":{\"bottle\":-1.5,\"plate\":-1.2,\"mug\":-1.1},\"warnings\":["
+                 "\"no strategy\"]}");
+  const std::string linear =
+      "{\"signature\":\"ours\",\"objects\":\"3 classes\",\"split\":\"cv\",\"views\":\"full\","
+      "\"kernel\":\"linear\",\"folds\":4,\"accuracy\":0.9,\"per_class\":{\"bottle\":{\"f1\":1},"
+      "\"plate\":{\"f1\":1},\"mug\":{\"f1\":1}},\"confusion\":{\"bottle->bottle\":70,"
+      "\"bottle->plate\":1,\"plate->plate\":19,\"mug->mug\":31},\"misclassified\":[]}";
+  const std::string other =
+      "{\"signature\":\"ours\",\"objects\":\"3 classes + other\",\"split\":\"cv\",\"views\":"
+      "\"partial\",\"kernel\":\"rbf\",\"accuracy\":0.5,\"per_class\":{\"bottle\":{},\"plate\":{},"
+      "\"mug\":{}},\"confusion\":{\"bottle->bottle\":3,\"other->unknown\":4,\"other->mug\":2}}";
+  const Seeds evaluation{out / "fuzz_evaluation_record"};
+  evaluation.write("document.json", "{\"manifest\":\"m.tsv\",\"objects\":2,\"results\":[\n" +
+                                        linear + ",\n" + other + "\n],\"real_segments\":[]}\n");
+  evaluation.write("lines.json", linear + "\n" + other + "\n");
+}
 }  // namespace
 
 int
@@ -370,6 +404,7 @@ main(int argc, char** argv)
     writeGeometrySeeds(out);
     writePipelineSeeds(out);
     writeModelSeeds(out, PCL_GRASP_SOURCE_DIR);
+    writeRecordSeeds(out);
   }
   catch (const std::exception& e) {
     std::cerr << "pcl_grasp_make_fuzz_seeds: " << e.what() << "\n";

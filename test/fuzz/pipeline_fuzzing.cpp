@@ -92,19 +92,20 @@ checkPipelineResult(const PipelineResult& result, std::size_t input_points, doub
   if (!result.has_grasp)
     return;
   const Grasp& grasp = result.grasp;
-  check(isFinite(grasp.position), target, "non-finite grasp position");
-  check(grasp.frame.allFinite(), target, "non-finite grasp frame");
+  const std::string who = " (strategy " + grasp.strategy + ", class " + result.label + ")";
+  check(isFinite(grasp.position), target, "non-finite grasp position" + who);
+  check(grasp.frame.allFinite(), target, "non-finite grasp frame" + who);
   const double orthonormality =
       (grasp.frame.transpose() * grasp.frame - Eigen::Matrix3f::Identity()).cwiseAbs().maxCoeff();
   check(orthonormality < 1e-3, target,
-        "grasp frame is not orthonormal (error " + std::to_string(orthonormality) + ")");
-  check(grasp.frame.determinant() > 0.f, target, "grasp frame is left-handed");
-  check(std::isfinite(grasp.width) && grasp.width >= 0.f, target, "grasp width not finite >= 0");
+        "grasp frame is not orthonormal (error " + std::to_string(orthonormality) + ")" + who);
+  check(grasp.frame.determinant() > 0.f, target, "grasp frame is left-handed" + who);
+  check(std::isfinite(grasp.width) && grasp.width >= 0.f, target, "grasp width " + std::to_string(grasp.width) + " not finite >= 0" + who);
   if (grasp.feasible)
     check(grasp.width <= max_opening + 1e-6, target,
-          "a feasible grasp wider than the gripper opens: " + std::to_string(grasp.width));
+          "a feasible grasp wider than the gripper opens: " + std::to_string(grasp.width) + who);
   check(std::isfinite(grasp.score) && grasp.score >= 0.f && grasp.score <= 1.f, target,
-        "grasp score outside [0, 1]");
+        "grasp score " + std::to_string(grasp.score) + " outside [0, 1]" + who);
 }
 
 }  // namespace fuzz

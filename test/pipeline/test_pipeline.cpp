@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include <atomic>
+#include <limits>
 #include <string>
 
 using pcl_grasp::ConfigError;
@@ -239,6 +240,104 @@ TEST(Pipeline, NullOrEmptyCloudIsAnInputError)
   auto pipeline = bareInCodePipeline();
   EXPECT_THROW(pipeline.run(nullptr), pcl_grasp::InputError);
   EXPECT_THROW(pipeline.run(std::make_shared<pcl_grasp_test::XYZCloud>()), pcl_grasp::InputError);
+}
+
+// Found by fuzz_pipeline: without filters, NaN points reached the alignment (which leaves them
+// out) and filtered_points counted them, so it disagreed with aligned_cloud.
+TEST(Pipeline, NonFinitePointsThatNoFilterRemovedAreNotCounted)
+{
+  auto pipeline = bareInCodePipeline();
+  auto cloud = std::make_shared<pcl_grasp_test::XYZCloud>(
+      *pcl_grasp_test::sampleMesh(pcl_grasp_test::mugMesh(), 1000, 3));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  (*cloud)[10].x = nan;
+  (*cloud)[20].z = std::numeric_limits<float>::infinity();
+  cloud->is_dense = false;
+  const auto result = pipeline.run(cloud);
+  EXPECT_EQ(result.input_points, 1000u);
+  EXPECT_EQ(result.filtered_points, 998u);
+  ASSERT_TRUE(result.aligned_cloud);
+  EXPECT_EQ(result.aligned_cloud->size(), 998u);
+}
+
+TEST(Pipeline, CloudOverMaxInputPointsIsAnInputErrorBeforeAnyStageRuns)
+{
+  static std::atomic<int> calls{0};
+  class CountingStage : public pcl_grasp::FilterStage<pcl::PointXYZ>
+  {
+  public:
+    std::string
+    name() const override
+    {
+      return "counting";
+    }
+    void
+    apply(const PointCloud::ConstPtr& input, PointCloud& output) override
+    {
+      ++calls;
+      output = *input;
+    }
+  };
+  auto pipeline = bareInCodePipeline();
+  pipeline.addFilter(std::make_shared<CountingStage>());
+  pipeline.setMaxInputPoints(999);
+  EXPECT_EQ(pipeline.getMaxInputPoints(), 999u);
+  const auto cloud = pcl_grasp_test::sampleMesh(pcl_grasp_test::mugMesh(), 1000, 3);
+  try {
+    pipeline.run(cloud);
+    ADD_FAILURE() << "no InputError";
+  }
+  catch (const pcl_grasp::InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "Pipeline::run: the input cloud has 1000 points, over max_input_points = 999");
+  }
+  EXPECT_EQ(calls, 0);
+  pipeline.setMaxInputPoints(1000);  // the limit itself is allowed
+  EXPECT_EQ(pipeline.run(cloud).input_points, 1000u);
+  EXPECT_EQ(calls, 1);
+}
+
+TEST(Pipeline, MaxInputPointsDefaultsToTenMillionAndComesFromTheConfiguration)
+{
+  EXPECT_EQ(XYZPipeline().getMaxInputPoints(), 10000000u);
+  ConfiguredFolder folder("signature: ours\nmodel: model\nmax_input_points: 500\n");
+  XYZPipeline pipeline(folder.config());
+  EXPECT_EQ(pipeline.getMaxInputPoints(), 500u);
+  EXPECT_THROW(pipeline.run(pcl_grasp_test::sampleMesh(pcl_grasp_test::mugMesh(), 501, 3)),
+               pcl_grasp::InputError);
+}
+
+TEST(Pipeline, ZeroMaxInputPointsIsAParameterError)
+{
+  XYZPipeline pipeline;
+  EXPECT_THROW(pipeline.setMaxInputPoints(0), pcl_grasp::ParameterError);
+  EXPECT_EQ(pipeline.getMaxInputPoints(), 10000000u);
+  PipelineConfig config;
+  config.max_input_points = 0;
+  EXPECT_THROW(XYZPipeline{config}, ConfigError);
+}
+
+// Found by fuzz_pipeline: points at 1e38 m (and a sensor origin as far) reached bottle_side,
+// which returned an infinite width as a grasp.
+TEST(Pipeline, PointsOrSensorOriginFarBeyondAnObjectAreAnInputError)
+{
+  auto pipeline = bareInCodePipeline();
+  auto cloud = std::make_shared<pcl_grasp_test::XYZCloud>(
+      *pcl_grasp_test::sampleMesh(pcl_grasp_test::mugMesh(), 1000, 3));
+  (*cloud)[7].y = -1.7e38f;
+  try {
+    pipeline.run(cloud);
+    ADD_FAILURE() << "no InputError";
+  }
+  catch (const pcl_grasp::InputError& e) {
+    EXPECT_STREQ(e.what(), "Pipeline::run: point 7 lies beyond 100000 m of the origin (is the "
+                           "cloud in metres?)");
+  }
+  (*cloud)[7].y = 0.01f;
+  cloud->sensor_origin_ = Eigen::Vector4f(0.f, 2e5f, 0.f, 0.f);
+  EXPECT_THROW(pipeline.run(cloud), pcl_grasp::InputError);
+  cloud->sensor_origin_ = Eigen::Vector4f(0.f, 0.9e5f, 0.f, 0.f);
+  EXPECT_NO_THROW(pipeline.run(cloud));
 }
 
 TEST(Pipeline, RejectionMarginOverrideRejects)

@@ -91,6 +91,27 @@ TEST(PipelineConfig, AbsentKeysKeepTheirDefaults)
   EXPECT_TRUE(config.model_folder.empty());
   EXPECT_FALSE(config.rejection_margin.has_value());
   EXPECT_EQ(config.grasp_plan.strategies, pcl_grasp::GraspPlan::defaults().strategies);
+  EXPECT_EQ(config.max_input_points, 10000000u);
+}
+
+TEST(PipelineConfig, MaxInputPointsIsRead)
+{
+  EXPECT_EQ(parsePipelineConfig("max_input_points: 1234\n", "/base").max_input_points, 1234u);
+  EXPECT_EQ(parsePipelineConfig("max_input_points: 20000000000\n", "/base").max_input_points,
+            20000000000u);
+}
+
+TEST(PipelineConfig, MaxInputPointsBelowOneOrNotAnIntegerIsAConfigError)
+{
+  EXPECT_EQ(configErrorOf("max_input_points: 0\n"),
+            "test.yaml: top level: max_input_points: expected an integer >= 1, got '0'");
+  EXPECT_EQ(configErrorOf("max_input_points: -5\n"),
+            "test.yaml: top level: max_input_points: expected an integer >= 1, got '-5'");
+  EXPECT_EQ(configErrorOf("max_input_points: 1.5\n"),
+            "test.yaml: top level: max_input_points: expected an integer >= 1, got '1.5'");
+  EXPECT_EQ(configErrorOf("max_input_points: [1]\n"),
+            "test.yaml: top level: max_input_points: expected an integer >= 1, got a sequence "
+            "or map");
 }
 
 TEST(PipelineConfig, ModelDotIsTheConfigFolder)
@@ -184,6 +205,37 @@ TEST(PipelineConfig, MissingFileIsNamed)
   catch (const ConfigError& e) {
     EXPECT_TRUE(contains(e.what(), "/nonexistent/pipeline.yaml")) << e.what();
   }
+}
+
+// Found by scripts/bad_inputs.py: yaml-cpp's DeepRecursion says only "bad file".
+TEST(PipelineConfig, DeeplyNestedYamlIsAConfigErrorThatSaysSo)
+{
+  const std::string deep = "filters: " + std::string(10000, '[') + std::string(10000, ']') + "\n";
+  EXPECT_EQ(configErrorOf(deep), "test.yaml: line 1: nested too deeply (more than 499 levels)");
+  // Under yaml-cpp's limit the document parses, and the nesting is an ordinary error.
+  const std::string under = "filters: " + std::string(400, '[') + std::string(400, ']') + "\n";
+  EXPECT_EQ(configErrorOf(under), "test.yaml: filters[0]: expected a map with a 'type'");
+}
+
+// Found by scripts/bad_inputs.py: a 10 MiB file took 6 s to parse and was accepted.
+TEST(PipelineConfig, FileOverOneMebibyteIsRefusedBeforeParsing)
+{
+  pcl_grasp_test::TempDir dir;
+  const std::string path = dir.file("big.yaml");
+  std::string text = "signature: ours\n";
+  text.append(pcl_grasp::kMaxPipelineConfigBytes + 1 - text.size(), '#');
+  pcl_grasp_test::writeFile(path, text);
+  try {
+    pcl_grasp::loadPipelineConfig(path);
+    ADD_FAILURE() << "no ConfigError";
+  }
+  catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path + ": the pipeline configuration is 1048577 bytes, over the limit of 1048576");
+  }
+  text.pop_back();  // exactly the limit: read
+  pcl_grasp_test::writeFile(path, text);
+  EXPECT_EQ(pcl_grasp::loadPipelineConfig(path).signature, "ours");
 }
 
 TEST(PipelineConfig, LoadResolvesModelAgainstTheFilesFolder)

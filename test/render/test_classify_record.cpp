@@ -75,6 +75,32 @@ TEST(ClassifyRecord, BadLinesAreInputErrors)
                pcl_grasp::InputError);
 }
 
+// Boost.PropertyTree's JSON parser recursed once per level and overflowed the stack (a segfault)
+// at ~100,000 levels; nesting is now checked first, counting only brackets outside strings.
+TEST(ClassifyRecord, DeeplyNestedJsonIsAnInputErrorNotACrash)
+{
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  try {
+    ClassifyRecord::parse(deep, "deep.json");
+    FAIL() << "no error";
+  }
+  catch (const pcl_grasp::InputError& e) {
+    EXPECT_STREQ(e.what(), "deep.json: JSON nested deeper than 64 levels");
+  }
+  const std::string levels64 = std::string(64, '[') + std::string(64, ']');
+  try {
+    ClassifyRecord::parse(levels64, "ok.json");
+    FAIL() << "no error";
+  }
+  catch (const pcl_grasp::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("nested"), std::string::npos) << e.what();
+  }
+  // Brackets inside strings (with escaped quotes) do not count.
+  const std::string in_string =
+      kMugLine.substr(0, kMugLine.size() - 1) + ",\"note\":\"\\\"" + std::string(100, '[') + "\"}";
+  EXPECT_EQ(ClassifyRecord::parse(in_string).label, "mug");
+}
+
 TEST(ClassifyRecord, FindsTheLineOfAFileByItsName)
 {
   TempDir dir;

@@ -88,6 +88,19 @@ TEST(EvaluationRecord, BadFilesAreInputErrors)
   EXPECT_THROW(readEvaluationRecords(dir.file("count.json")), pcl_grasp::InputError);
 }
 
+TEST(EvaluationRecord, DeeplyNestedJsonIsAnInputErrorNotACrash)
+{
+  TempDir dir;
+  writeFile(dir.file("deep.json"), "{\"results\":" + std::string(100000, '[') + "\n");
+  try {
+    readEvaluationRecords(dir.file("deep.json"));
+    FAIL() << "no error";
+  }
+  catch (const pcl_grasp::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), dir.file("deep.json") + ": JSON nested deeper than 64 levels");
+  }
+}
+
 TEST(EvaluationRecord, SelectionNeedsKeyValuePairs)
 {
   EXPECT_EQ(pcl_grasp::parseSelection("a=1,b=x y").size(), 2u);

@@ -6,6 +6,8 @@
 
 #include <pcl/point_types.h>
 
+#include <yaml-cpp/depthguard.h>
+
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -274,6 +276,12 @@ parsePipelineConfig(const std::string& yaml_text, const std::string& base_dir,
   try {
     root = YAML::Load(yaml_text);
   }
+  catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for this is "bad file".
+    throw ConfigError(source + ": line " + std::to_string(e.mark.line + 1) +
+                      ": nested too deeply (more than " + std::to_string(e.depth() - 1) +
+                      " levels)");
+  }
   catch (const YAML::Exception& e) {
     throw ConfigError(source + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
@@ -303,6 +311,16 @@ parsePipelineConfig(const std::string& yaml_text, const std::string& base_dir,
         throw ConfigError("rejection_margin: must be finite or -.inf");
       config.rejection_margin = value;
     }
+    const YAML::Node max_points = p.node("max_input_points");
+    if (max_points) {
+      long long value = 0;
+      if (!max_points.IsScalar() || !YAML::convert<long long>::decode(max_points, value) ||
+          value < 1)
+        throw ConfigError("max_input_points: expected an integer >= 1, got " +
+                          (max_points.IsScalar() ? "'" + max_points.Scalar() + "'"
+                                                 : std::string("a sequence or map")));
+      config.max_input_points = static_cast<std::size_t>(value);
+    }
   });
   if (filters)
     config.filters = readFilters(filters, source);
@@ -327,6 +345,11 @@ parsePipelineConfig(const std::string& yaml_text, const std::string& base_dir,
 PipelineConfig
 loadPipelineConfig(const std::string& path)
 {
+  std::error_code error;
+  const auto size = fs::file_size(path, error);
+  if (!error && size > kMaxPipelineConfigBytes)
+    throw ConfigError(path + ": the pipeline configuration is " + std::to_string(size) +
+                      " bytes, over the limit of " + std::to_string(kMaxPipelineConfigBytes));
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw ConfigError(path + ": cannot open the pipeline configuration");

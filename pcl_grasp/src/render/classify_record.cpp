@@ -1,7 +1,8 @@
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/render/classify_record.h>
 
-#include <boost/property_tree/json_parser.hpp>
+#include "json_reading.h"
+
 #include <boost/property_tree/ptree.hpp>
 
 #include <Eigen/Core>
@@ -77,14 +78,7 @@ baseName(const std::string& path)
 ClassifyRecord
 ClassifyRecord::parse(const std::string& json_line, const std::string& source)
 {
-  pt::ptree tree;
-  try {
-    std::istringstream in(json_line);
-    pt::read_json(in, tree);
-  }
-  catch (const pt::json_parser_error& e) {
-    throw InputError(source + ": malformed JSON (" + e.message() + ")");
-  }
+  const pt::ptree tree = render_detail::readJson(json_line, source);
   ClassifyRecord record;
   record.file = tree.get<std::string>("file", "");
   if (const auto error = tree.get_optional<std::string>("error"))
@@ -150,9 +144,7 @@ ClassifyRecord::applyTo(PipelineResult& result) const
 ClassifyRecord
 findClassifyRecord(const std::string& path, const std::string& file)
 {
-  std::ifstream in(path);
-  if (!in)
-    throw InputError(path + ": cannot open the file");
+  std::istringstream in(render_detail::readJsonFile(path));
   std::vector<std::pair<std::size_t, std::string>> lines;
   std::string line;
   std::size_t number = 0;
@@ -170,14 +162,7 @@ findClassifyRecord(const std::string& path, const std::string& file)
   const std::string base = baseName(file);
   std::vector<ClassifyRecord> exact, by_name;
   for (const auto& [n, text] : lines) {
-    pt::ptree tree;
-    try {
-      std::istringstream stream(text);
-      pt::read_json(stream, tree);
-    }
-    catch (const pt::json_parser_error& e) {
-      throw InputError(path + ":" + std::to_string(n) + ": malformed JSON (" + e.message() + ")");
-    }
+    const pt::ptree tree = render_detail::readJson(text, path + ":" + std::to_string(n));
     const std::string name = tree.get<std::string>("file", "");
     const bool same = name == file;
     const bool same_base = !base.empty() && baseName(name) == base;

@@ -1,6 +1,8 @@
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/render/evaluation_record.h>
 
+#include "json_reading.h"
+
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
@@ -109,12 +111,8 @@ EvaluationRecord::matches(const std::vector<std::pair<std::string, std::string>>
 std::vector<EvaluationRecord>
 readEvaluationRecords(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError(path + ": cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = render_detail::readJsonFile(path);
+  render_detail::checkJsonNesting(text, path);
 
   std::vector<EvaluationRecord> records;
   pt::ptree document;
@@ -146,15 +144,7 @@ readEvaluationRecords(const std::string& path)
       ++number;
       if (line.find_first_not_of(" \t\r") == std::string::npos)
         continue;
-      pt::ptree tree;
-      try {
-        std::istringstream stream(line);
-        pt::read_json(stream, tree);
-      }
-      catch (const pt::json_parser_error& e) {
-        throw InputError(path + ":" + std::to_string(number) + ": malformed JSON (" +
-                         e.message() + ")");
-      }
+      const pt::ptree tree = render_detail::readJson(line, path + ":" + std::to_string(number));
       if (tree.get_child_optional("confusion"))
         records.push_back(toRecord(tree, path + ":" + std::to_string(number)));
     }

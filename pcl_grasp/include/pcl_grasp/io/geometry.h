@@ -16,9 +16,11 @@ namespace io
  * count a file declares is also checked against the bytes that actually follow it. */
 struct ReadLimits
 {
-  std::uint64_t max_file_bytes = 2ull
-                                 << 30;     ///< largest file (and decompressed PCD payload), bytes
-  std::uint64_t max_elements = 50'000'000;  ///< most vertices, and most faces, in one file
+  /** Largest file (and decompressed PCD payload), bytes. */
+  std::uint64_t max_file_bytes = 2ull << 30;
+  /** Most points (vertices), and most faces, in one file. A household object's mesh has 10^4 to
+   * 10^5 faces; 10 million points is already a very dense scan. */
+  std::uint64_t max_elements = 10'000'000;
 };
 
 /** Raw geometry of a file: vertices (file units), triangles (empty for a point set), optional

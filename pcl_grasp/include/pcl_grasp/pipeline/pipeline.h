@@ -97,6 +97,16 @@ public:
   void
   setRejectionMargin(const std::optional<double>& rejection_margin);
 
+  /** Most points run() accepts in one cloud (default 10 000 000; InputError beyond it).
+   * Throws ParameterError for 0. */
+  void
+  setMaxInputPoints(std::size_t max_input_points);
+  std::size_t
+  getMaxInputPoints() const
+  {
+    return max_input_points_;
+  }
+
   /** Throws ParameterError for a null planner. */
   void
   setGraspPlanner(const std::shared_ptr<GraspPlanner>& planner);
@@ -106,10 +116,16 @@ public:
     return planner_;
   }
 
+  /** Farthest a point (or the sensor origin) may lie from the origin, metres. The input is one
+   * object in metres; coordinates far beyond this (a cloud in the wrong units, or garbage) would
+   * overflow the float squares and cubes of the alignment and the estimators. */
+  static constexpr float kMaxCoordinateM = 1e5f;
+
   /** Classifies the object and plans its grasp (see PipelineResult). Throws InputError for a null
-   * or empty cloud, a cloud a stage cannot process or that no points survive; ModelError if no
-   * signature or classifier is set or they do not match. A grasp that no strategy can give is
-   * not an error: has_grasp is false and warnings say why. */
+   * or empty cloud, one over getMaxInputPoints() points, a finite point or sensor origin with a
+   * coordinate beyond +-kMaxCoordinateM, a cloud a stage cannot process or that no points
+   * survive; ModelError if no signature or classifier is set or they do not match. A grasp that
+   * no strategy can give is not an error: has_grasp is false and warnings say why. */
   PipelineResult
   run(const typename PointCloud::ConstPtr& cloud);
 
@@ -130,6 +146,7 @@ private:
   /** Set when the classifier came from a bundle: what checkSignature compares. */
   std::optional<ModelBundle> bundle_info_;
   std::optional<double> rejection_margin_;
+  std::size_t max_input_points_ = PipelineConfig().max_input_points;
   std::shared_ptr<GraspPlanner> planner_;
 };
 

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +48,8 @@ struct PipelineConfig
   GraspPlan grasp_plan = GraspPlan::defaults();
   /** Replaces the bundle's rejection_margin when set. */
   std::optional<double> rejection_margin;
+  /** Most points Pipeline::run accepts in one cloud (InputError beyond it); >= 1. */
+  std::size_t max_input_points = 10'000'000;
   /** The file it came from (or the name given to parsePipelineConfig), for messages. */
   std::string source = "<config>";
 
@@ -59,9 +62,12 @@ struct PipelineConfig
   }
 };
 
+/** Largest pipeline configuration file loadPipelineConfig reads (1 MiB; the shipped one is 2 KB). */
+constexpr std::size_t kMaxPipelineConfigBytes = 1u << 20;
+
 /** Reads a pipeline configuration file; model: is resolved against the file's folder. Throws
- * ConfigError "<path>: ..." for a missing or unreadable file and everything parsePipelineConfig
- * throws. */
+ * ConfigError "<path>: ..." for a missing or unreadable file, one over kMaxPipelineConfigBytes,
+ * and everything parsePipelineConfig throws. */
 PipelineConfig
 loadPipelineConfig(const std::string& path);
 
@@ -69,9 +75,10 @@ loadPipelineConfig(const std::string& path);
  * filter's parameters are checked by building the stage once (for the first point type that
  * registers it), and the signature and grasp strategy names against their registries.
  *
- * Throws ConfigError "<source>: <key>: <problem>" for YAML syntax errors (with line), an unknown
- * key (listing the known ones), a value of the wrong type, an unknown filter type, signature or
- * strategy (listing the registered names) or a parameter out of range. */
+ * Throws ConfigError "<source>: <key>: <problem>" for YAML syntax errors (with line; also
+ * collections nested deeper than yaml-cpp 0.7 allows, 499 levels), an unknown key (listing the
+ * known ones), a value of the wrong type, an unknown filter type, signature or strategy (listing
+ * the registered names) or a parameter out of range. */
 PipelineConfig
 parsePipelineConfig(const std::string& yaml_text, const std::string& base_dir,
                     const std::string& source = "<config>");

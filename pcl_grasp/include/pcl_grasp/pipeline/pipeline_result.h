@@ -35,7 +35,7 @@ struct PipelineResult
   /** Grasp fallbacks and other problems that did not stop the run, one sentence each. */
   std::vector<std::string> warnings;
   std::size_t input_points = 0;
-  /** Points after the filters (what the alignment, signature and grasp saw). */
+  /** Finite points after the filters: what the signature and grasp saw (aligned_cloud's size). */
   std::size_t filtered_points = 0;
   /** Maps the frame of the cloud given to run() to the aligned frame the signature and the grasp
    * estimators work in (+Z up, base on z = 0; see UprightAlignment). */

@@ -75,6 +75,12 @@ Pipeline<PointT>::Pipeline(const PipelineConfig& config)
   catch (const ParameterError& e) {
     throw ConfigError(configMessage(config.source, "rejection_margin", e.what()));
   }
+  try {
+    setMaxInputPoints(config.max_input_points);
+  }
+  catch (const ParameterError& e) {
+    throw ConfigError(configMessage(config.source, "max_input_points", e.what()));
+  }
 }
 
 template <typename PointT>
@@ -161,6 +167,15 @@ Pipeline<PointT>::setRejectionMargin(const std::optional<double>& rejection_marg
 
 template <typename PointT>
 void
+Pipeline<PointT>::setMaxInputPoints(std::size_t max_input_points)
+{
+  if (max_input_points == 0)
+    throw ParameterError(std::string(getClassName()) + ": max_input_points must be >= 1");
+  max_input_points_ = max_input_points;
+}
+
+template <typename PointT>
+void
 Pipeline<PointT>::setGraspPlanner(const std::shared_ptr<GraspPlanner>& planner)
 {
   if (!planner)
@@ -193,6 +208,21 @@ Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud)
     throw InputError(who + ": no input cloud");
   if (cloud->empty())
     throw InputError(who + ": the input cloud is empty");
+  if (cloud->size() > max_input_points_)
+    throw InputError(who + "::run: the input cloud has " + std::to_string(cloud->size()) +
+                     " points, over max_input_points = " + std::to_string(max_input_points_));
+  // Found by fuzz_pipeline: points at 1e38 m made bottle_side's width infinite.
+  for (std::size_t i = 0; i < cloud->size(); ++i) {
+    const Eigen::Vector3f p = (*cloud)[i].getVector3fMap();
+    if (p.allFinite() && p.cwiseAbs().maxCoeff() > kMaxCoordinateM)
+      throw InputError(who + "::run: point " + std::to_string(i) + " lies beyond " +
+                       std::to_string(static_cast<int>(kMaxCoordinateM)) +
+                       " m of the origin (is the cloud in metres?)");
+  }
+  const Eigen::Vector3f origin = cloud->sensor_origin_.template head<3>();
+  if (origin.allFinite() && origin.cwiseAbs().maxCoeff() > kMaxCoordinateM)
+    throw InputError(who + "::run: the sensor origin lies beyond " +
+                     std::to_string(static_cast<int>(kMaxCoordinateM)) + " m of the origin");
   if (!signature_)
     throw ModelError(who + ": no signature set (setSignature or a configuration)");
   if (!svm_)
@@ -218,7 +248,6 @@ Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud)
                        std::to_string(current->size()) + " points in)");
     current = output;
   }
-  result.filtered_points = current->size();
 
   auto start = Clock::now();
   UprightAlignment<PointT> alignment;
@@ -229,6 +258,8 @@ Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud)
   const Eigen::Affine3f input_to_aligned = alignment.getTransform() * input_to_current;
   auto aligned_xyz = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   pcl::copyPointCloud(aligned, *aligned_xyz);
+  // The alignment leaves out non-finite points that no filter removed.
+  result.filtered_points = aligned_xyz->size();
   std::optional<Eigen::Vector3f> sensor_origin;
   const Eigen::Vector3f input_origin = cloud->sensor_origin_.template head<3>();
   if (!input_origin.isZero(0.f) && input_origin.allFinite()) {
