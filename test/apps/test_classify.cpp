@@ -12,19 +12,12 @@
 #include <string>
 #include <vector>
 
-using pcl_grasp_test::appPath;
-using pcl_grasp_test::readFile;
-using pcl_grasp_test::runCommand;
 using pcl_grasp_test::TempDir;
 using pcl_grasp_test::writeFile;
 
 namespace
 {
-struct Result
-{
-  int status = -1;
-  std::string out, err;
-};
+using Result = pcl_grasp_test::AppRun;
 
 /** A folder with the small bundle, its pipeline.yaml, and objects/{bottle,mug}.ply. */
 struct Fixture
@@ -42,13 +35,7 @@ struct Fixture
   Result
   classify(const std::string& arguments) const
   {
-    Result result;
-    const std::string err_path = dir.file("stderr.txt");
-    result.status = runCommand("{ " + appPath("pcl_grasp_classify") + " --points 2000 " +
-                                   arguments + " 2>'" + err_path + "'; }",
-                               result.out);
-    result.err = readFile(err_path);
-    return result;
+    return pcl_grasp_test::runApp(dir, "pcl_grasp_classify", "--points 2000 " + arguments);
   }
 };
 

@@ -12,29 +12,17 @@
 #include <string>
 #include <vector>
 
-using pcl_grasp_test::appPath;
-using pcl_grasp_test::readFile;
-using pcl_grasp_test::runCommand;
 using pcl_grasp_test::TempDir;
 using pcl_grasp_test::writeFile;
 
 namespace
 {
-struct Result
-{
-  int status = -1;
-  std::string out, err;
-};
+using Result = pcl_grasp_test::AppRun;
 
 Result
 run(const TempDir& dir, const std::string& app, const std::string& arguments)
 {
-  Result result;
-  const std::string err_path = dir.file("stderr.txt");
-  result.status =
-      runCommand("{ " + appPath(app) + " " + arguments + " 2>'" + err_path + "'; }", result.out);
-  result.err = readFile(err_path);
-  return result;
+  return pcl_grasp_test::runApp(dir, app, arguments);
 }
 
 /** The lines of text that contain part. */

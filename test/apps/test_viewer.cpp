@@ -7,32 +7,20 @@
 #include <sstream>
 #include <string>
 
-using pcl_grasp_test::appPath;
 using pcl_grasp_test::readFile;
-using pcl_grasp_test::runCommand;
 using pcl_grasp_test::TempDir;
 using pcl_grasp_test::writeFile;
 
 namespace
 {
-struct Result
-{
-  int status = -1;
-  std::string out, err;
-};
+using Result = pcl_grasp_test::AppRun;
 
 const std::string kMug = std::string(PCL_GRASP_SOURCE_DIR) + "/test/data/mug.ply";
 
 Result
 viewer(const TempDir& dir, const std::string& arguments)
 {
-  Result result;
-  const std::string err_path = dir.file("stderr.txt");
-  result.status = runCommand("{ " + appPath("pcl_grasp_viewer") + " --points 1500 " + arguments +
-                                 " 2>'" + err_path + "'; }",
-                             result.out);
-  result.err = readFile(err_path);
-  return result;
+  return pcl_grasp_test::runApp(dir, "pcl_grasp_viewer", "--points 1500 " + arguments);
 }
 
 std::size_t

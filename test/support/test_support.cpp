@@ -81,4 +81,15 @@ appPath(const std::string& name)
   return std::string(PCL_GRASP_BINARY_DIR) + "/bin/" + name;
 }
 
+AppRun
+runApp(const TempDir& dir, const std::string& app, const std::string& arguments)
+{
+  AppRun result;
+  const std::string err_path = dir.file("stderr.txt");
+  result.status =
+      runCommand("{ " + appPath(app) + " " + arguments + " 2>'" + err_path + "'; }", result.out);
+  result.err = readFile(err_path);
+  return result;
+}
+
 }  // namespace pcl_grasp_test

@@ -34,4 +34,14 @@ int runCommand(const std::string& command, std::string& output);
 /** Path of a built app, e.g. appPath("pcl_grasp_scan"). */
 std::string appPath(const std::string& name);
 
+/** What an app run gave: exit status (-1 if killed by a signal), stdout and stderr apart. */
+struct AppRun
+{
+  int status = -1;
+  std::string out, err;
+};
+
+/** Runs the built app with arguments (shell syntax); stderr goes through dir's stderr.txt. */
+AppRun runApp(const TempDir& dir, const std::string& app, const std::string& arguments);
+
 }  // namespace pcl_grasp_test
