@@ -21,7 +21,7 @@ endif()
 if(PCL_GRASP_SANITIZE)
   set(_pcl_grasp_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all
                                 -fno-omit-frame-pointer)
-  add_compile_options(${_pcl_grasp_sanitize_flags} -g)
+  add_compile_options(${_pcl_grasp_sanitize_flags})
   add_link_options(${_pcl_grasp_sanitize_flags})
   if(PCL_GRASP_FUZZ)
     add_compile_options(-fsanitize=fuzzer-no-link)
