@@ -220,12 +220,8 @@ run(int argc, char** argv)
   else
     for (const auto& file : expandInputs(inputs))
       jobs.push_back({file, file, load.scale_to_m, config.alignment.up, ""});
-  if (jobs.empty()) {
-    std::string given = manifest;
-    for (const auto& input : inputs)
-      given += (given.empty() ? "" : ", ") + input;
-    throw pcl_grasp::InputError(given + ": no object files (.pcd .ply .obj .stl .off) found");
-  }
+  if (jobs.empty())
+    throw pcl_grasp_apps::noObjectFilesError(manifest, inputs);
   // The bar only when it cannot interleave with the results on the same terminal.
   pcl_grasp_apps::ProgressBar progress(!quiet && jobs.size() >= kProgressMinFiles &&
                                        isatty(STDERR_FILENO) && !isatty(STDOUT_FILENO));

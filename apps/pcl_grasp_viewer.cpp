@@ -219,12 +219,8 @@ drawSheet(Runner& runner, const std::vector<std::string>& inputs, const std::str
       else
         jobs.push_back({file, file, runner.load.scale_to_m, runner.config.alignment.up, ""});
     }
-  if (jobs.empty()) {
-    std::string given = manifest;
-    for (const auto& input : inputs)
-      given += (given.empty() ? "" : ", ") + input;
-    throw InputError(given + ": no object files (.pcd .ply .obj .stl .off) found");
-  }
+  if (jobs.empty())
+    throw pcl_grasp_apps::noObjectFilesError(manifest, inputs);
 
   pcl_grasp::ObjectSheet::Parameters parameters;
   parameters.columns = columns;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <pcl_grasp/errors.h>
+
 #include <glob.h>
 
 #include <algorithm>
@@ -51,6 +53,17 @@ expandInputs(const std::vector<std::string>& inputs)
       files.push_back(input);
   }
   return files;
+}
+
+/** The error for inputs (and a manifest) that gave no object file: "<what was given>: no object
+ * files (.pcd .ply .obj .stl .off) found". */
+inline pcl_grasp::InputError
+noObjectFilesError(const std::string& manifest, const std::vector<std::string>& inputs)
+{
+  std::string given = manifest;
+  for (const auto& input : inputs)
+    given += (given.empty() ? "" : ", ") + input;
+  return pcl_grasp::InputError(given + ": no object files (.pcd .ply .obj .stl .off) found");
 }
 
 }  // namespace pcl_grasp_apps
