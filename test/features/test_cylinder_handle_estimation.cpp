@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -437,6 +438,63 @@ TEST(CylinderHandleEstimation, IntersectConvexIsPlainSutherlandHodgman)
     for (std::size_t i = 0; i < result.size(); ++i)
       ASSERT_EQ(result[i], expected[i]);
   }
+}
+
+TEST(CylinderHandleEstimation, IntersectConvexMatchesPlainSutherlandHodgmanOnLargeMirroredOutlines)
+{
+  using pcl_grasp::cylinder_handle_detail::cross;
+  const auto plain = [](const std::vector<Eigen::Vector2d>& subject,
+                        const std::vector<Eigen::Vector2d>& clip) {
+    std::vector<Eigen::Vector2d> output = subject, input;
+    for (std::size_t e = 0, m = clip.size(); e < m && !output.empty(); ++e) {
+      input.swap(output);
+      output.clear();
+      for (std::size_t i = 0, n = input.size(); i < n; ++i) {
+        const Eigen::Vector2d& p = input[i];
+        const Eigen::Vector2d& q = input[(i + 1) % n];
+        const double sp = cross(clip[e], clip[(e + 1) % m], p);
+        const double sq = cross(clip[e], clip[(e + 1) % m], q);
+        if (sp >= 0.0)
+          output.push_back(p);
+        if ((sp >= 0.0) != (sq >= 0.0))
+          output.push_back(p + (q - p) * (sp / (sp - sq)));
+      }
+    }
+    return output;
+  };
+  // The symmetry search's case: a round outline of many vertices (several 64-bit words of
+  // inside flags) against its own mirror image, which cuts a sliver at nearly every edge.
+  std::mt19937_64 engine(5);
+  std::uniform_real_distribution<double> jitter(-1e-4, 1e-4);
+  std::vector<Eigen::Vector2d> output, input;
+  std::vector<double> sides;
+  std::vector<std::uint64_t> inside;
+  for (const int n : {63, 64, 65, 128, 129, 300}) {
+    std::vector<Eigen::Vector2d> outline;
+    for (int i = 0; i < n; ++i) {
+      const double t = 2.0 * M_PI * (i + 0.3 * jitter(engine) * 1e4) / n;
+      outline.emplace_back(0.04 * std::cos(t) + jitter(engine), 0.03 * std::sin(t));
+    }
+    outline = pcl_grasp::cylinder_handle_detail::convexHull2D(outline);
+    for (const double angle : {0.0, 0.3, 1.1, M_PI / 2}) {
+      const Eigen::Vector2d u(std::cos(angle), std::sin(angle));
+      std::vector<Eigen::Vector2d> mirrored(outline.size());
+      for (std::size_t i = 0, m = outline.size(); i < m; ++i)
+        mirrored[m - 1 - i] = 2.0 * outline[i].dot(u) * u - outline[i];
+      const auto expected = plain(outline, mirrored);
+      pcl_grasp::cylinder_handle_detail::intersectConvex(outline, mirrored, output, input, sides,
+                                                         inside);
+      ASSERT_EQ(output.size(), expected.size()) << n << " vertices, angle " << angle;
+      for (std::size_t i = 0; i < output.size(); ++i)
+        ASSERT_EQ(output[i], expected[i]) << n << " vertices, angle " << angle << ", vertex " << i;
+    }
+  }
+  // Vertices exactly on a clip edge's line count as inside, as in the plain loop.
+  const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const std::vector<Eigen::Vector2d> shifted = {{0.5, 0}, {1.5, 0}, {1.5, 1}, {0.5, 1}};
+  pcl_grasp::cylinder_handle_detail::intersectConvex(square, shifted, output, input, sides, inside);
+  EXPECT_EQ(output, plain(square, shifted));
+  EXPECT_EQ(pcl_grasp::cylinder_handle_detail::signedArea(output), 0.5);
 }
 
 TEST(CylinderHandleEstimation, AnotherEstimatorOnTheSamePointsGetsTheSameResult)

@@ -224,6 +224,30 @@ TEST(ShapeSignatureEstimation, EntriesEqualTheFeaturesRunAlone)
   }
 }
 
+TEST(ShapeSignatureEstimation, ComputeGivesOnePointWithTheInputHeaderAsPclFeatureDoes)
+{
+  const auto cloud = std::make_shared<Cloud>(*alignedObject("mug"));
+  cloud->header.frame_id = "camera";
+  cloud->header.stamp = 42;
+  Estimation estimation;
+  estimation.setInputCloud(cloud);
+  pcl::PointCloud<pcl_grasp::ShapeSignature14> ours, through_base;
+  ours.resize(5);  // a previous result of another size
+  estimation.compute(ours);
+  // Through the base class: pcl::Feature::compute first sizes the output to one point per index.
+  static_cast<pcl::Feature<pcl::PointXYZ, pcl_grasp::ShapeSignature14>&>(estimation).compute(
+      through_base);
+  for (const auto* output : {&ours, &through_base}) {
+    ASSERT_EQ(output->size(), 1u);
+    EXPECT_EQ(output->width, 1u);
+    EXPECT_EQ(output->height, 1u);
+    EXPECT_EQ(output->header.frame_id, "camera");
+    EXPECT_EQ(output->header.stamp, 42u);
+  }
+  for (int i = 0; i < 14; ++i)
+    EXPECT_EQ(ours[0].histogram[i], through_base[0].histogram[i]) << "entry " << i;
+}
+
 TEST(ShapeSignatureEstimation, EveryEntryIsFiniteAndInTheUnitIntervalOnEveryGeneratedObject)
 {
   for (const auto& kind : pcl_grasp::synthetic::objectKinds()) {

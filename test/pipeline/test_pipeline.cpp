@@ -101,6 +101,29 @@ TEST(Pipeline, ClassifiesTrainedKinds)
             "plate");
 }
 
+TEST(Pipeline, RunAgainOnAnotherCloudAndBackGivesBitwiseTheSameResult)
+{
+  // The pipeline keeps its stages' output clouds and its aligner's buffers between runs.
+  ConfiguredFolder folder;
+  XYZPipeline pipeline(folder.config());
+  const auto mug = pcl_grasp_test::sampleMesh(pcl_grasp_test::mugMesh(), 3000, 3);
+  const auto bottle = pcl_grasp_test::sampleMesh(pcl_grasp_test::bottleMesh(), 2000, 4);
+  const PipelineResult first = pipeline.run(mug);
+  const PipelineResult other = pipeline.run(bottle);
+  const PipelineResult again = pipeline.run(mug);
+  EXPECT_EQ(other.label, "bottle");
+  EXPECT_EQ(again.margins, first.margins);
+  EXPECT_EQ(again.grasp.position, first.grasp.position);
+  EXPECT_EQ(again.grasp.frame, first.grasp.frame);
+  EXPECT_EQ(again.grasp.width, first.grasp.width);
+  ASSERT_EQ(again.aligned_cloud->size(), first.aligned_cloud->size());
+  for (std::size_t i = 0; i < first.aligned_cloud->size(); ++i)
+    ASSERT_EQ((*again.aligned_cloud)[i].getVector3fMap(), (*first.aligned_cloud)[i].getVector3fMap());
+  // A fresh pipeline agrees with the reused one.
+  XYZPipeline fresh(folder.config());
+  EXPECT_EQ(fresh.run(mug).margins, first.margins);
+}
+
 TEST(Pipeline, TimingsListEveryStageInOrder)
 {
   ConfiguredFolder folder;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -172,6 +173,7 @@ private:
   // Reused between calls: the symmetry search clips about a hundred polygons.
   std::vector<Eigen::Vector2d> mirrored_, clipped_, clip_scratch_;
   std::vector<double> clip_sides_;
+  std::vector<std::uint64_t> clip_inside_;
 };
 
 }  // namespace pcl_grasp

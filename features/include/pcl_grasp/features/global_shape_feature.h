@@ -23,7 +23,27 @@ class GlobalShapeFeature : public pcl::Feature<PointInT, PointOutT>
 public:
   using PointCloudOut = typename pcl::Feature<PointInT, PointOutT>::PointCloudOut;
 
+  /** Computes the descriptor into output, a cloud of one point with the input's header; throws
+   * InputError on a missing input or too few usable points.
+   *
+   * Hides pcl::Feature::compute, which first resizes output to one point per input index (a
+   * global descriptor then drops all but one): for an object of thousands of points that
+   * allocation and its zeroing cost more than some of the features themselves. Called through
+   * a pcl::Feature pointer, the base's compute gives the same output. */
+  void
+  compute(PointCloudOut& output)
+  {
+    initCompute();
+    output.header = this->input_->header;
+    this->computeFeature(output);
+    deinitCompute();
+  }
+
 protected:
+  /** pcl::Feature's, made reachable from compute() above (pcl::Feature declares it private). */
+  void
+  computeFeature(PointCloudOut& output) override = 0;
+
   explicit GlobalShapeFeature(const std::string& name)
   {
     this->feature_name_ = name;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <pcl_grasp/filters/impl/alignment_utils.hpp>
+
 #include <pcl/filters/filter.h>
 
 #include <Eigen/Core>
@@ -93,6 +95,9 @@ private:
 
   Parameters parameters_;
   Eigen::Affine3f transform_ = Eigen::Affine3f::Identity();
+  // Scratch kept between calls: an aligner reused for a stream of clouds allocates nothing here.
+  detail::FinitePoints finite_;
+  std::vector<Eigen::Vector3d> upright_;
 };
 
 }  // namespace pcl_grasp

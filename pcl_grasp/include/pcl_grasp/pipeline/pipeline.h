@@ -141,6 +141,9 @@ private:
 
   std::vector<typename Stage::Ptr> filters_;
   UprightAlignmentParameters alignment_ = PipelineConfig::defaultAlignment();
+  // Kept between runs for their buffers (run() is not reentrant anyway).
+  UprightAlignment<PointT> aligner_;
+  std::vector<typename PointCloud::Ptr> stage_outputs_;
   SignatureEstimator::Ptr signature_;
   OneVsRestSvm::ConstPtr svm_;
   /** Set when the classifier came from a bundle: what checkSignature compares. */

@@ -100,6 +100,14 @@ AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& po
   struct Tails
   {
     std::vector<std::size_t> low, high;
+    double step = 0.0;  // first margin around the last order statistics
+  };
+  // The last order statistics of one tail: the pattern search turns by small angles, so the
+  // next ones are near them, and only the values near them need selecting from.
+  struct Last
+  {
+    bool valid = false;
+    double below = 0.0, above = 0.0;
   };
   std::vector<double>& values = values_scratch_;
   std::vector<double>& reach = reach_scratch_;
@@ -130,24 +138,34 @@ AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& po
       if (a[i] + reach[i] >= high_limit)
         tails.high.push_back(i);
     }
+    tails.step = 1e-3 * scale;
   };
   // The rank-th and next order statistics of the tail, interpolated at the position's fraction.
-  const auto quantile = [&](std::size_t rank, double position) {
-    const auto [below, above] = order_statistics::orderPair(values, rank, tail_scratch_);
+  const auto quantile = [&](std::size_t rank, double position, const Tails& tails, bool low_tail,
+                            Last& last) {
+    const auto pair =
+        last.valid ? order_statistics::orderPairNear(values, rank, low_tail,
+                                                     low_tail ? last.above : last.below,
+                                                     tails.step, tail_scratch_)
+                   : order_statistics::orderPair(values, rank, tail_scratch_);
+    last = {true, pair.first, pair.second};
+    const auto [below, above] = pair;
     if (rank + 1 >= values.size())
       return below;
     return below + (position - std::floor(position)) * (above - below);
   };
   const auto extentAt = [&](const std::vector<double>& a, const std::vector<double>& b,
-                            const Tails& tails, double c, double s) {
+                            const Tails& tails, double c, double s, Last& last_low,
+                            Last& last_high) {
     values.clear();
     for (const auto i : tails.low)
       values.push_back(c * a[i] + s * b[i]);
-    const double low = quantile(rank_low, position_low);
+    const double low = quantile(rank_low, position_low, tails, true, last_low);
     values.clear();
     for (const auto i : tails.high)
       values.push_back(c * a[i] + s * b[i]);
-    const double high = quantile(rank_high - (n - tails.high.size()), position_high);
+    const double high =
+        quantile(rank_high - (n - tails.high.size()), position_high, tails, false, last_high);
     return std::max(0.0, high - low);
   };
 
@@ -164,9 +182,11 @@ AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& po
     }
     tailsOf(along_u, along_v, tails_u);
     tailsOf(along_v, along_u, tails_v);
+    Last last[4];
     const auto area = [&](double angle) {
       const double c = std::cos(angle), s = std::sin(angle);
-      return extentAt(along_u, along_v, tails_u, c, s) * extentAt(along_v, along_u, tails_v, c, -s);
+      return extentAt(along_u, along_v, tails_u, c, s, last[0], last[1]) *
+             extentAt(along_v, along_u, tails_v, c, -s, last[2], last[3]);
     };
     double angle = 0.0;
     double best = area(angle);

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -71,16 +72,18 @@ hullCandidates(std::vector<Eigen::Vector2d> points)
   if (!(size > 0.0) || !std::isfinite(size))
     return points;
   const double margin = 1e-9 * size * size;
-  std::vector<Eigen::Vector2d> kept;
-  kept.reserve(points.size() / 4 + polygon.size());
-  for (const auto& p : points) {
+  // Kept in place, in their order: a round outline (a bottle, a can) keeps nearly every point.
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d p = points[i];
     bool inside = true;
     for (std::size_t e = 0, m = polygon.size(); e < m && inside; ++e)
       inside = cross(polygon[e], polygon[(e + 1) % m], p) > margin;
     if (!inside)
-      kept.push_back(p);
+      points[kept++] = p;
   }
-  return kept;
+  points.resize(kept);
+  return points;
 }
 
 /** Counter-clockwise convex hull (Andrew's monotone chain), collinear points dropped. PCL's 2D
@@ -171,12 +174,14 @@ simplifyConvex(const std::vector<Eigen::Vector2d>& polygon, double tolerance)
   return kept.size() >= 3 ? kept : polygon;
 }
 
-/** Intersection of two counter-clockwise convex polygons (Sutherland-Hodgman), in output; input
- * and sides are scratch space, so that the symmetry search's hundred clips allocate nothing. */
+/** Intersection of two counter-clockwise convex polygons (Sutherland-Hodgman), in output; input,
+ * sides and inside are scratch space, so that the symmetry search's hundred clips allocate
+ * nothing. */
 inline void
 intersectConvex(const std::vector<Eigen::Vector2d>& subject,
                 const std::vector<Eigen::Vector2d>& clip, std::vector<Eigen::Vector2d>& output,
-                std::vector<Eigen::Vector2d>& input, std::vector<double>& sides)
+                std::vector<Eigen::Vector2d>& input, std::vector<double>& sides,
+                std::vector<std::uint64_t>& inside)
 {
   output.assign(subject.begin(), subject.end());
   for (std::size_t e = 0, m = clip.size(); e < m && !output.empty(); ++e) {
@@ -184,44 +189,79 @@ intersectConvex(const std::vector<Eigen::Vector2d>& subject,
     const Eigen::Vector2d& b = clip[(e + 1) % m];
     const std::size_t n = output.size();
     sides.resize(n);
-    bool all_inside = true;
+    // Bit v of inside: sides[v] >= 0 (false for NaN); the bits past n stay 0.
+    inside.assign((n + 63) / 64, 0);
     std::size_t v = 0;
 #if defined(__SSE2__)
     // cross(a, b, p) for two vertices at a time, the same operations on each lane.
     const __m128d ax = _mm_set1_pd(a.x()), ay = _mm_set1_pd(a.y());
     const __m128d ex = _mm_set1_pd(b.x() - a.x()), ey = _mm_set1_pd(b.y() - a.y());
-    __m128d negative = _mm_setzero_pd();
-    for (; v + 2 <= n; v += 2) {
-      const __m128d p0 = _mm_loadu_pd(output[v].data());
-      const __m128d p1 = _mm_loadu_pd(output[v + 1].data());
-      const __m128d px = _mm_unpacklo_pd(p0, p1), py = _mm_unpackhi_pd(p0, p1);
-      const __m128d side = _mm_sub_pd(_mm_mul_pd(ex, _mm_sub_pd(py, ay)),
-                                      _mm_mul_pd(ey, _mm_sub_pd(px, ax)));
-      _mm_storeu_pd(&sides[v], side);
-      negative = _mm_or_pd(negative, _mm_cmpnge_pd(side, _mm_setzero_pd()));
+    // A word of bits at a time, in a register.
+    for (std::size_t word = 0; v + 2 <= n; ++word) {
+      std::uint64_t bits = 0;
+      for (unsigned shift = 0; shift < 64 && v + 2 <= n; shift += 2, v += 2) {
+        const __m128d p0 = _mm_loadu_pd(output[v].data());
+        const __m128d p1 = _mm_loadu_pd(output[v + 1].data());
+        const __m128d px = _mm_unpacklo_pd(p0, p1), py = _mm_unpackhi_pd(p0, p1);
+        const __m128d side = _mm_sub_pd(_mm_mul_pd(ex, _mm_sub_pd(py, ay)),
+                                        _mm_mul_pd(ey, _mm_sub_pd(px, ax)));
+        _mm_storeu_pd(&sides[v], side);
+        bits |= static_cast<std::uint64_t>(
+                    _mm_movemask_pd(_mm_cmpge_pd(side, _mm_setzero_pd())))
+                << shift;
+      }
+      inside[word] = bits;
     }
-    all_inside = _mm_movemask_pd(negative) == 0;
 #endif
     for (; v < n; ++v) {
       sides[v] = cross(a, b, output[v]);
-      all_inside = all_inside && sides[v] >= 0.0;
+      inside[v >> 6] |= static_cast<std::uint64_t>(sides[v] >= 0.0) << (v & 63);
     }
+    std::size_t count = 0;
+    for (const std::uint64_t word : inside)
+      count += static_cast<std::size_t>(__builtin_popcountll(word));
     // The loop below would copy every vertex unchanged.
-    if (all_inside)
+    if (count == n)
       continue;
+    const auto isInside = [&inside](std::size_t i) { return (inside[i >> 6] >> (i & 63)) & 1u; };
+    // The first index after i whose bit differs from i's (n if none).
+    const auto runEnd = [&inside, n](std::size_t i, bool in) {
+      if (i >= n)
+        return n;
+      std::size_t word = i >> 6;
+      std::uint64_t bits = (in ? ~inside[word] : inside[word]) & (~std::uint64_t{0} << (i & 63));
+      while (bits == 0) {
+        if (++word == inside.size())
+          return n;
+        bits = in ? ~inside[word] : inside[word];
+      }
+      return std::min(n, (word << 6) + static_cast<std::size_t>(__builtin_ctzll(bits)));
+    };
     input.swap(output);
     // Each vertex gives at most two.
     output.resize(2 * n);
+    // Vertex by vertex: p_i if inside, then the crossing of edge (i, i + 1) if its ends differ.
+    // Done a run of same-side vertices at a time (a convex outline has one run on each side), the
+    // inside runs copied whole: the same vertices in the same order, the crossings computed alike.
     std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector2d& p = input[i];
-      const std::size_t next = i + 1 < n ? i + 1 : 0;
-      const double sp = sides[i];
-      const double sq = sides[next];
-      if (sp >= 0.0)
-        output[k++] = p;
-      if ((sp >= 0.0) != (sq >= 0.0))
+    for (std::size_t i = 0; i < n;) {
+      const bool in = isInside(i);
+      const std::size_t j = runEnd(i + 1, in);
+      if (in) {
+        // Two doubles each (Eigen's fixed-size vectors copy as their bytes).
+        static_assert(sizeof(Eigen::Vector2d) == 2 * sizeof(double), "Vector2d is not packed");
+        std::memcpy(static_cast<void*>(output[k].data()), input[i].data(),
+                    (j - i) * sizeof(Eigen::Vector2d));
+        k += j - i;
+      }
+      const std::size_t last = j - 1, next = j < n ? j : 0;
+      if (static_cast<bool>(isInside(next)) != in) {
+        const Eigen::Vector2d& p = input[last];
+        const double sp = sides[last];
+        const double sq = sides[next];
         output[k++] = p + (input[next] - p) * (sp / (sp - sq));
+      }
+      i = j;
     }
     output.resize(k);
   }
@@ -234,7 +274,8 @@ intersectConvex(const std::vector<Eigen::Vector2d>& subject,
 {
   std::vector<Eigen::Vector2d> output, input;
   std::vector<double> sides;
-  intersectConvex(subject, clip, output, input, sides);
+  std::vector<std::uint64_t> inside;
+  intersectConvex(subject, clip, output, input, sides, inside);
   return output;
 }
 
@@ -418,7 +459,7 @@ CylinderHandleEstimation<PointInT>::topViewPolygon(const std::vector<Eigen::Vect
   projected.reserve(vertices.size());
   for (const auto& v : vertices)
     projected.push_back(v.head<2>());
-  std::vector<Eigen::Vector2d> polygon = cylinder_handle_detail::convexHull2D(projected);
+  std::vector<Eigen::Vector2d> polygon = cylinder_handle_detail::convexHull2D(std::move(projected));
   double extent = 0.0;
   for (const auto& p : polygon)
     extent = std::max(extent, (p - polygon.front()).norm());
@@ -447,7 +488,7 @@ CylinderHandleEstimation<PointInT>::mirrorLineAngle(const std::vector<Eigen::Vec
       mirrored[n - 1 - i] = centroid + 2.0 * d.dot(u) * u - d;
     }
     cylinder_handle_detail::intersectConvex(polygon, mirrored, clipped_, clip_scratch_,
-                                            clip_sides_);
+                                            clip_sides_, clip_inside_);
     const double common = cylinder_handle_detail::signedArea(clipped_);
     return std::clamp(1.0 - common / area, 0.0, 1.0);
   };

@@ -17,17 +17,25 @@ namespace order_statistics
  * std::nth_element and std::min_element give. For many values, a sorted strided sample picks a
  * threshold past which the two lie (checked by counting) and only the values past it are
  * selected, so a quantile near either end costs one pass instead of a full selection. */
+namespace detail
+{
+/** The rank-th and next smallest of v, reordering v. */
+inline std::pair<double, double>
+pairOf(std::vector<double>& v, std::size_t rank)
+{
+  std::nth_element(v.begin(), v.begin() + rank, v.end());
+  const double below = v[rank];
+  const double above =
+      rank + 1 < v.size() ? *std::min_element(v.begin() + rank + 1, v.end()) : below;
+  return std::make_pair(below, above);
+}
+}  // namespace detail
+
 inline std::pair<double, double>
 orderPair(const std::vector<double>& values, std::size_t k, std::vector<double>& scratch)
 {
   const std::size_t n = values.size();
-  const auto pairOf = [](std::vector<double>& v, std::size_t rank) {
-    std::nth_element(v.begin(), v.begin() + rank, v.end());
-    const double below = v[rank];
-    const double above =
-        rank + 1 < v.size() ? *std::min_element(v.begin() + rank + 1, v.end()) : below;
-    return std::make_pair(below, above);
-  };
+  const auto pairOf = detail::pairOf;
   constexpr std::size_t kSample = 256;
   if (n >= 8 * kSample) {
     std::array<double, kSample> sample;
@@ -73,6 +81,48 @@ orderPair(const std::vector<double>& values, std::size_t k, std::vector<double>&
   }
   scratch.assign(values.begin(), values.end());
   return pairOf(scratch, k);
+}
+
+/** orderPair(values, k) near a guess of the pair (the pair of a slightly different set, say):
+ * values beyond the guess by more than step are left out if enough are left (counted, so that
+ * the answer is exact whatever the guess), else step grows eightfold, at most three times, before
+ * falling back on orderPair. low_tail: k is near the low end (guess = the last (k + 1)-th
+ * smallest), else near the high end (guess = the last k-th smallest). */
+inline std::pair<double, double>
+orderPairNear(const std::vector<double>& values, std::size_t k, bool low_tail, double guess,
+              double step, std::vector<double>& scratch)
+{
+  const std::size_t n = values.size();
+  if (k >= n || !(step > 0.0))
+    return orderPair(values, k, scratch);
+  for (int attempt = 0; attempt < 3; ++attempt, step *= 8.0) {
+    scratch.resize(n);
+    double* kept = scratch.data();
+    std::size_t count = 0;
+    if (low_tail) {
+      const double threshold = guess + step;
+      for (const double v : values) {
+        kept[count] = v;
+        count += v <= threshold;
+      }
+      if (count >= std::min(n, k + 2)) {
+        scratch.resize(count);
+        return detail::pairOf(scratch, k);
+      }
+    }
+    else {
+      const double threshold = guess - step;
+      for (const double v : values) {
+        kept[count] = v;
+        count += v >= threshold;
+      }
+      if (count >= n - k) {
+        scratch.resize(count);
+        return detail::pairOf(scratch, k - (n - count));
+      }
+    }
+  }
+  return orderPair(values, k, scratch);
 }
 }  // namespace order_statistics
 

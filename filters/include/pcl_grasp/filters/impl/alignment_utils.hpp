@@ -29,16 +29,20 @@ struct FinitePoints
   pcl::Indices non_finite;  ///< selected input indices skipped for a non-finite x, y or z
 };
 
+/** collectFinitePoints into result, whose buffers are reused (an aligner kept between calls then
+ * allocates nothing for them). */
 template <typename PointT>
-FinitePoints
+void
 collectFinitePoints(const pcl::PointCloud<PointT>& input, const pcl::Indices& indices,
-                    const std::string& who)
+                    const std::string& who, FinitePoints& result)
 {
   if (input.empty())
     throw InputError(who + ": the input cloud is empty");
   if (indices.empty())
     throw InputError(who + ": the indices select no points");
-  FinitePoints result;
+  result.points.clear();
+  result.indices.clear();
+  result.non_finite.clear();
   result.points.reserve(indices.size());
   result.indices.reserve(indices.size());
   for (const auto index : indices) {
@@ -54,6 +58,15 @@ collectFinitePoints(const pcl::PointCloud<PointT>& input, const pcl::Indices& in
   if (result.points.size() < 3)
     throw InputError(who + ": needs at least 3 points with finite coordinates, got " +
                      std::to_string(result.points.size()));
+}
+
+template <typename PointT>
+FinitePoints
+collectFinitePoints(const pcl::PointCloud<PointT>& input, const pcl::Indices& indices,
+                    const std::string& who)
+{
+  FinitePoints result;
+  collectFinitePoints(input, indices, who, result);
   return result;
 }
 

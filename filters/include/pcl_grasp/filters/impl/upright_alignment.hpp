@@ -83,13 +83,14 @@ template <typename PointT>
 void
 UprightAlignment<PointT>::applyFilter(PointCloud& output)
 {
-  detail::FinitePoints finite = detail::collectFinitePoints(*this->input_, *this->indices_,
-                                                            getClassName());
+  detail::FinitePoints& finite = finite_;
+  detail::collectFinitePoints(*this->input_, *this->indices_, getClassName(), finite);
 
   Eigen::Matrix3d rotation = rotationUpToZ(parameters_.up.cast<double>());
   std::vector<Eigen::Vector3d>& aligned = finite.points;
   if (parameters_.normalize_yaw) {
-    std::vector<Eigen::Vector3d> upright(aligned.size());
+    std::vector<Eigen::Vector3d>& upright = upright_;
+    upright.resize(aligned.size());
     for (std::size_t i = 0; i < aligned.size(); ++i)
       upright[i] = rotation * aligned[i];
     rotation = yawToPrincipalAxis(upright) * rotation;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 namespace pcl_grasp
@@ -237,9 +238,15 @@ Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud)
   // grasp can be mapped back to the frame the caller gave.
   Eigen::Affine3f input_to_current = Eigen::Affine3f::Identity();
   typename PointCloud::ConstPtr current = cloud;
-  for (const auto& stage : filters_) {
+  stage_outputs_.resize(filters_.size());
+  for (std::size_t i = 0; i < filters_.size(); ++i) {
+    const auto& stage = filters_[i];
     const auto start = Clock::now();
-    auto output = std::make_shared<PointCloud>();
+    // The last run's cloud, unless someone still holds it: a stream of clouds then refills the
+    // same memory instead of faulting in fresh pages for every stage of every run.
+    typename PointCloud::Ptr& output = stage_outputs_[i];
+    if (!output || output.use_count() > 1)
+      output = std::make_shared<PointCloud>();
     stage->apply(current, *output);
     input_to_current = stage->transform() * input_to_current;
     result.timings_ms.emplace_back(stage->name(), millisecondsSince(start));
@@ -250,14 +257,21 @@ Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud)
   }
 
   auto start = Clock::now();
-  UprightAlignment<PointT> alignment;
+  UprightAlignment<PointT>& alignment = aligner_;
   alignment.setParameters(alignment_);
   alignment.setInputCloud(current);
-  PointCloud aligned;
-  alignment.filter(aligned);
-  const Eigen::Affine3f input_to_aligned = alignment.getTransform() * input_to_current;
   auto aligned_xyz = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  pcl::copyPointCloud(aligned, *aligned_xyz);
+  if constexpr (std::is_same_v<PointT, pcl::PointXYZ>) {
+    alignment.filter(*aligned_xyz);
+  }
+  else {
+    PointCloud aligned;
+    alignment.filter(aligned);
+    pcl::copyPointCloud(aligned, *aligned_xyz);
+  }
+  // Not kept alive until the next run.
+  alignment.setInputCloud(typename PointCloud::ConstPtr());
+  const Eigen::Affine3f input_to_aligned = alignment.getTransform() * input_to_current;
   // The alignment leaves out non-finite points that no filter removed.
   result.filtered_points = aligned_xyz->size();
   std::optional<Eigen::Vector3f> sensor_origin;
