@@ -489,6 +489,30 @@ TEST(CylinderHandleEstimation, IntersectConvexMatchesPlainSutherlandHodgmanOnLar
         ASSERT_EQ(output[i], expected[i]) << n << " vertices, angle " << angle << ", vertex " << i;
     }
   }
+  // Two different round outlines, turned and shifted: cuts of many vertices at once, edges that
+  // cut nothing, and (shifted far) no overlap at all.
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Eigen::Vector2d> a, b;
+    const int count = 200 + trial % 7 * 300;
+    for (int i = 0; i < count; ++i) {
+      const double t = 2.0 * M_PI * unit(engine), r = std::sqrt(unit(engine));
+      a.emplace_back(0.05 * r * std::cos(t), 0.03 * r * std::sin(t));
+      const double t2 = 2.0 * M_PI * unit(engine), r2 = std::sqrt(unit(engine));
+      b.emplace_back(0.04 * r2 * std::cos(t2), 0.035 * r2 * std::sin(t2));
+    }
+    a = pcl_grasp::cylinder_handle_detail::convexHull2D(a);
+    b = pcl_grasp::cylinder_handle_detail::convexHull2D(b);
+    const double turn = 2.0 * M_PI * unit(engine);
+    const Eigen::Vector2d shift((trial % 5) * 0.02 * unit(engine), 0.01 * unit(engine));
+    for (auto& p : b)
+      p = Eigen::Rotation2Dd(turn) * p + shift;
+    const auto expected = plain(a, b);
+    pcl_grasp::cylinder_handle_detail::intersectConvex(a, b, output, input, sides, inside);
+    ASSERT_EQ(output.size(), expected.size()) << "trial " << trial;
+    for (std::size_t i = 0; i < output.size(); ++i)
+      ASSERT_EQ(output[i], expected[i]) << "trial " << trial << ", vertex " << i;
+  }
   // Vertices exactly on a clip edge's line count as inside, as in the plain loop.
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const std::vector<Eigen::Vector2d> shifted = {{0.5, 0}, {1.5, 0}, {1.5, 1}, {0.5, 1}};

@@ -19,15 +19,24 @@ namespace order_statistics
  * selected, so a quantile near either end costs one pass instead of a full selection. */
 namespace detail
 {
-/** The rank-th and next smallest of v, reordering v. */
+/** The rank-th and next smallest of v[0, size), reordering them. */
 inline std::pair<double, double>
-pairOf(std::vector<double>& v, std::size_t rank)
+pairOf(double* v, std::size_t size, std::size_t rank)
 {
-  std::nth_element(v.begin(), v.begin() + rank, v.end());
+  std::nth_element(v, v + rank, v + size);
   const double below = v[rank];
-  const double above =
-      rank + 1 < v.size() ? *std::min_element(v.begin() + rank + 1, v.end()) : below;
+  const double above = rank + 1 < size ? *std::min_element(v + rank + 1, v + size) : below;
   return std::make_pair(below, above);
+}
+
+/** Room for n values in scratch. It only grows: shrinking and growing it again would zero the
+ * values in between on every call, a cost of its own at thousands of values. */
+inline double*
+room(std::vector<double>& scratch, std::size_t n)
+{
+  if (scratch.size() < n)
+    scratch.resize(n);
+  return scratch.data();
 }
 }  // namespace detail
 
@@ -35,7 +44,7 @@ inline std::pair<double, double>
 orderPair(const std::vector<double>& values, std::size_t k, std::vector<double>& scratch)
 {
   const std::size_t n = values.size();
-  const auto pairOf = detail::pairOf;
+  using detail::pairOf;
   constexpr std::size_t kSample = 256;
   if (n >= 8 * kSample) {
     std::array<double, kSample> sample;
@@ -54,8 +63,7 @@ orderPair(const std::vector<double>& values, std::size_t k, std::vector<double>&
       const std::size_t rank = low_side ? j : kSample - 1 - j;
       std::nth_element(sample.begin(), sample.begin() + rank, sample.end());
       // Every value is written and only those past the threshold kept: no branch to mispredict.
-      scratch.resize(n);
-      double* kept = scratch.data();
+      double* kept = detail::room(scratch, n);
       std::size_t count = 0;
       if (low_side) {
         const double threshold = sample[j];
@@ -63,9 +71,8 @@ orderPair(const std::vector<double>& values, std::size_t k, std::vector<double>&
           kept[count] = v;
           count += v <= threshold;
         }
-        scratch.resize(count);
-        if (scratch.size() >= std::min(n, k + 2))
-          return pairOf(scratch, k);
+        if (count >= std::min(n, k + 2))
+          return pairOf(kept, count, k);
       }
       else {
         const double threshold = sample[kSample - 1 - j];
@@ -73,14 +80,14 @@ orderPair(const std::vector<double>& values, std::size_t k, std::vector<double>&
           kept[count] = v;
           count += v >= threshold;
         }
-        scratch.resize(count);
-        if (scratch.size() >= n - k)
-          return pairOf(scratch, k - (n - scratch.size()));
+        if (count >= n - k)
+          return pairOf(kept, count, k - (n - count));
       }
     }
   }
-  scratch.assign(values.begin(), values.end());
-  return pairOf(scratch, k);
+  double* copy = detail::room(scratch, n);
+  std::copy(values.begin(), values.end(), copy);
+  return pairOf(copy, n, k);
 }
 
 /** orderPair(values, k) near a guess of the pair (the pair of a slightly different set, say):
@@ -96,8 +103,7 @@ orderPairNear(const std::vector<double>& values, std::size_t k, bool low_tail, d
   if (k >= n || !(step > 0.0))
     return orderPair(values, k, scratch);
   for (int attempt = 0; attempt < 3; ++attempt, step *= 8.0) {
-    scratch.resize(n);
-    double* kept = scratch.data();
+    double* kept = detail::room(scratch, n);
     std::size_t count = 0;
     if (low_tail) {
       const double threshold = guess + step;
@@ -105,10 +111,8 @@ orderPairNear(const std::vector<double>& values, std::size_t k, bool low_tail, d
         kept[count] = v;
         count += v <= threshold;
       }
-      if (count >= std::min(n, k + 2)) {
-        scratch.resize(count);
-        return detail::pairOf(scratch, k);
-      }
+      if (count >= std::min(n, k + 2))
+        return detail::pairOf(kept, count, k);
     }
     else {
       const double threshold = guess - step;
@@ -116,10 +120,8 @@ orderPairNear(const std::vector<double>& values, std::size_t k, bool low_tail, d
         kept[count] = v;
         count += v >= threshold;
       }
-      if (count >= n - k) {
-        scratch.resize(count);
-        return detail::pairOf(scratch, k - (n - count));
-      }
+      if (count >= n - k)
+        return detail::pairOf(kept, count, k - (n - count));
     }
   }
   return orderPair(values, k, scratch);
