@@ -12,20 +12,27 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 namespace pcl_grasp
 {
 namespace io
 {
 namespace
 {
-// Files up to this size keep their read buffer for the thread's next load. Reading into fresh
-// memory costs a page fault per 4 KiB (and glibc hands large blocks back to the OS on free), which
-// dominated the load time of large files; reusing the buffer makes repeated loads linear.
+// Files up to this size are read into the calling thread's retained buffer; larger ones are
+// mapped. Reading a large file copies it into fresh memory (a page fault per 4 KiB, a memset and a
+// copy of every byte; glibc returns such blocks to the OS on free), which dominated the load time
+// of large files. Mapping has a fixed cost instead (munmap flushes the TLB, which on this kind of
+// virtual machine costs about as much as reading a few MiB), so small files are read.
 constexpr std::size_t kMaxRetainedBytes = 16u << 20;
 
-/** Reads the whole file into bytes (resized to the file size; its capacity is reused). */
-void
-readFileInto(const std::string& path, const ReadLimits& limits, std::string& bytes)
+/** Checks that path names a non-empty regular file within limits; returns its size. */
+std::uintmax_t
+checkedFileSize(const std::string& path, const ReadLimits& limits)
 {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -45,6 +52,14 @@ readFileInto(const std::string& path, const ReadLimits& limits, std::string& byt
     detail::fail(path, "file is " + std::to_string(size) +
                            " bytes, over ReadLimits::max_file_bytes = " +
                            std::to_string(limits.max_file_bytes));
+  return size;
+}
+
+/** Reads the whole file into bytes (resized to the file size; its capacity is reused). */
+void
+readFileInto(const std::string& path, const ReadLimits& limits, std::string& bytes)
+{
+  const std::uintmax_t size = checkedFileSize(path, limits);
   std::ifstream in(path, std::ios::binary);
   if (!in)
     detail::fail(path, std::string("cannot open: ") + std::strerror(errno));
@@ -77,6 +92,52 @@ private:
   }
   std::string& bytes_;
 };
+
+/** A file descriptor, closed on scope exit. */
+class FileDescriptor
+{
+public:
+  explicit FileDescriptor(int fd) : fd_(fd) {}
+  ~FileDescriptor()
+  {
+    if (fd_ >= 0)
+      ::close(fd_);
+  }
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  int get() const { return fd_; }
+
+private:
+  int fd_;
+};
+
+/** A read-only private mapping of a whole file, unmapped on scope exit. */
+class MappedFile
+{
+public:
+  /** Maps size bytes of fd; empty() when the mapping failed (the caller then reads the file). */
+  MappedFile(int fd, std::size_t size)
+  {
+    void* address = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (address == MAP_FAILED)
+      return;
+    data_ = static_cast<const char*>(address);
+    size_ = size;
+  }
+  ~MappedFile()
+  {
+    if (data_)
+      ::munmap(const_cast<char*>(data_), size_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  bool empty() const { return data_ == nullptr; }
+  std::string_view bytes() const { return {data_, size_}; }
+
+private:
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
 }  // namespace
 
 std::string
@@ -88,7 +149,7 @@ readFileBytes(const std::string& path, const ReadLimits& limits)
 }
 
 Geometry
-readGeometryFromBuffer(const std::string& bytes, FileFormat format, const std::string& name,
+readGeometryFromBuffer(std::string_view bytes, FileFormat format, const std::string& name,
                        const ReadLimits& limits)
 {
   if (bytes.empty())
@@ -122,6 +183,22 @@ readGeometryFromBuffer(const std::string& bytes, FileFormat format, const std::s
 Geometry
 readGeometry(const std::string& path, const ReadLimits& limits)
 {
+  const std::uintmax_t size = checkedFileSize(path, limits);
+  if (size > kMaxRetainedBytes) {
+    const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+    if (fd.get() < 0)
+      detail::fail(path, std::string("cannot open: ") + std::strerror(errno));
+    // A file that changed size since the checks, or cannot be mapped, is read below.
+    struct stat info;
+    if (::fstat(fd.get(), &info) == 0 && S_ISREG(info.st_mode) &&
+        static_cast<std::uintmax_t>(info.st_size) == size) {
+      const MappedFile mapped(fd.get(), static_cast<std::size_t>(size));
+      if (!mapped.empty()) {
+        const FileFormat format = detail::detectFormat(path, mapped.bytes());
+        return readGeometryFromBuffer(mapped.bytes(), format, path, limits);
+      }
+    }
+  }
   ScratchBuffer scratch;
   std::string& bytes = scratch.bytes();
   readFileInto(path, limits, bytes);

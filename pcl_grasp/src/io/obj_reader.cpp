@@ -9,7 +9,7 @@ namespace io
 using detail::fail;
 
 Geometry
-readObj(const std::string& bytes, const std::string& name, const ReadLimits& limits)
+readObj(std::string_view bytes, const std::string& name, const ReadLimits& limits)
 {
   Geometry geometry;
   detail::LineReader lines(bytes, name);

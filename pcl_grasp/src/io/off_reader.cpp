@@ -14,7 +14,7 @@ using detail::fail;
 class OffLines
 {
 public:
-  OffLines(const std::string& bytes, const std::string& name) : lines_(bytes, name) {}
+  OffLines(std::string_view bytes, const std::string& name) : lines_(bytes, name) {}
 
   bool next(std::vector<std::string_view>& tokens)
   {
@@ -57,7 +57,7 @@ parseOffKeyword(std::string_view token, OffKeyword& keyword)
 }  // namespace
 
 Geometry
-readOff(const std::string& bytes, const std::string& name, const ReadLimits& limits)
+readOff(std::string_view bytes, const std::string& name, const ReadLimits& limits)
 {
   OffLines lines(bytes, name);
   std::vector<std::string_view> tokens;
@@ -97,10 +97,10 @@ readOff(const std::string& bytes, const std::string& name, const ReadLimits& lim
 
   Geometry geometry;
   // Both counts are backed by the bytes that follow (checked above).
-  geometry.points.reserve(static_cast<std::size_t>(n_vertices));
+  detail::reserveLarge(geometry.points, static_cast<std::size_t>(n_vertices));
   if (keyword.normal)
-    geometry.normals.reserve(static_cast<std::size_t>(n_vertices));
-  geometry.triangles.reserve(static_cast<std::size_t>(n_faces));
+    detail::reserveLarge(geometry.normals, static_cast<std::size_t>(n_vertices));
+  detail::reserveLarge(geometry.triangles, static_cast<std::size_t>(n_faces));
   const std::size_t needed = 3 + (keyword.normal ? 3 : 0);
   for (std::uint64_t i = 0; i < n_vertices; ++i) {
     if (!lines.next(tokens))

@@ -19,6 +19,9 @@ using detail::toFloat;
 constexpr std::size_t kMaxHeaderBytes = 1u << 20;
 constexpr std::size_t kMaxFields = 1024;
 constexpr std::uint64_t kMaxFieldCount = 1u << 16;  // entries of one field (e.g. a histogram)
+// binary_compressed data up to this size is decompressed into a buffer, then transposed (fastest
+// while the buffer's memory is recycled from load to load); larger data is streamed.
+constexpr std::uint64_t kMaxBufferedBytes = 2u << 20;
 
 enum class PcdEncoding
 {
@@ -47,7 +50,7 @@ struct PcdHeader
 };
 
 PcdHeader
-parseHeader(const std::string& bytes, const std::string& name)
+parseHeader(std::string_view bytes, const std::string& name)
 {
   PcdHeader header;
   std::vector<std::string_view> tokens, sizes, types, counts;
@@ -281,11 +284,11 @@ appendPoint(Geometry& geometry, const FieldRoles& roles, ValueOf value_of, Color
 void
 reservePoints(Geometry& geometry, const FieldRoles& roles, std::size_t n)
 {
-  geometry.points.reserve(n);
+  detail::reserveLarge(geometry.points, n);
   if (roles.normal[0] >= 0)
-    geometry.normals.reserve(n);
+    detail::reserveLarge(geometry.normals, n);
   if (roles.rgb >= 0)
-    geometry.colors.reserve(n);
+    detail::reserveLarge(geometry.colors, n);
 }
 
 /** True when x, y and z are 4-byte floats and nothing else is wanted: a plain copy suffices. */
@@ -308,7 +311,7 @@ failDeclared(const std::string& name, std::uint64_t points, std::size_t availabl
 }
 
 void
-readAscii(const std::string& bytes, const PcdHeader& header, const FieldRoles& roles,
+readAscii(std::string_view bytes, const PcdHeader& header, const FieldRoles& roles,
           const std::string& name, const ReadLimits& limits, Geometry& geometry)
 {
   const std::size_t available = bytes.size() - header.data_offset;
@@ -360,7 +363,7 @@ readAscii(const std::string& bytes, const PcdHeader& header, const FieldRoles& r
 }
 
 void
-readBinary(const std::string& bytes, const PcdHeader& header, const FieldRoles& roles,
+readBinary(std::string_view bytes, const PcdHeader& header, const FieldRoles& roles,
            const std::string& name, const ReadLimits& limits, Geometry& geometry)
 {
   const std::size_t available = bytes.size() - header.data_offset;
@@ -375,6 +378,7 @@ readBinary(const std::string& bytes, const PcdHeader& header, const FieldRoles& 
     const std::size_t ox = header.fields[roles.xyz[0]].offset;
     const std::size_t oy = header.fields[roles.xyz[1]].offset;
     const std::size_t oz = header.fields[roles.xyz[2]].offset;
+    detail::reserveLarge(geometry.points, n);
     geometry.points.resize(n);
     Eigen::Vector3f* out = geometry.points.data();
     for (std::size_t i = 0; i < n; ++i) {
@@ -402,7 +406,7 @@ readBinary(const std::string& bytes, const PcdHeader& header, const FieldRoles& 
 }
 
 void
-readCompressed(const std::string& bytes, const PcdHeader& header, const FieldRoles& roles,
+readCompressed(std::string_view bytes, const PcdHeader& header, const FieldRoles& roles,
                const std::string& name, const ReadLimits& limits, Geometry& geometry)
 {
   const std::size_t available = bytes.size() - header.data_offset;
@@ -430,42 +434,156 @@ readCompressed(const std::string& bytes, const PcdHeader& header, const FieldRol
   if (expected > static_cast<std::uint64_t>(compressed) * detail::kMaxLzfExpansion)
     failDeclared(name, header.points, available);
   detail::checkElementLimit(header.points, limits, name, "points");
-  // Not value-initialised: the decompressor writes every byte or the file is rejected.
-  const std::size_t raw_size = static_cast<std::size_t>(expected);
-  std::unique_ptr<unsigned char[]> raw(new unsigned char[raw_size > 0 ? raw_size : 1]);
-  if (expected > 0 && detail::lzfDecompress(data + 8, compressed, raw.get(), raw_size) != raw_size)
-    fail(name, "corrupt binary_compressed PCD data (LZF decompression failed)");
   // The decompressed data holds each field for all points in turn.
   const std::size_t n = static_cast<std::size_t>(header.points);
-  auto address = [&](int k, std::size_t i) {
-    const PcdField& f = header.fields[k];
-    return raw.get() + n * f.offset + i * f.size * f.count;
-  };
-  if (isPlainXyz(header, roles)) {
-    geometry.points.resize(n);
-    Eigen::Vector3f* out = geometry.points.data();
-    for (std::size_t i = 0; i < n; ++i) {
-      float xyz[3];
-      for (int k = 0; k < 3; ++k)
-        std::memcpy(&xyz[k], address(roles.xyz[k], i), sizeof(float));
-      out[i] = Eigen::Vector3f(xyz[0], xyz[1], xyz[2]);
+  if (expected <= kMaxBufferedBytes) {
+    // Not value-initialised: the decompressor writes every byte or the file is rejected.
+    const std::size_t raw_size = static_cast<std::size_t>(expected);
+    std::unique_ptr<unsigned char[]> raw(new unsigned char[raw_size > 0 ? raw_size : 1]);
+    if (expected > 0 &&
+        detail::lzfDecompress(data + 8, compressed, raw.get(), raw_size) != raw_size)
+      fail(name, "corrupt binary_compressed PCD data (LZF decompression failed)");
+    auto address = [&](int k, std::size_t i) {
+      const PcdField& f = header.fields[k];
+      return raw.get() + n * f.offset + i * f.size * f.count;
+    };
+    if (isPlainXyz(header, roles)) {
+      geometry.points.resize(n);
+      Eigen::Vector3f* out = geometry.points.data();
+      for (std::size_t i = 0; i < n; ++i) {
+        float xyz[3];
+        for (int k = 0; k < 3; ++k)
+          std::memcpy(&xyz[k], address(roles.xyz[k], i), sizeof(float));
+        out[i] = Eigen::Vector3f(xyz[0], xyz[1], xyz[2]);
+      }
+      return;
     }
+    reservePoints(geometry, roles, n);
+    for (std::size_t i = 0; i < n; ++i)
+      appendPoint(
+          geometry, roles, [&](int k) { return loadValue(address(k, i), header.fields[k]); },
+          [&](int k) {
+            std::uint32_t bits;
+            std::memcpy(&bits, address(k, i), sizeof(bits));
+            return bits;
+          });
     return;
   }
-  reservePoints(geometry, roles, n);
-  for (std::size_t i = 0; i < n; ++i)
-    appendPoint(
-        geometry, roles, [&](int k) { return loadValue(address(k, i), header.fields[k]); },
-        [&](int k) {
-          std::uint32_t bits;
-          std::memcpy(&bits, address(k, i), sizeof(bits));
-          return bits;
-        });
+
+  // Larger data is streamed (a small window instead of a buffer of the whole data, fresh memory
+  // at every load) into the geometry, sized once: n is backed by the compressed bytes (checked
+  // above).
+  const bool plain = isPlainXyz(header, roles);
+  if (plain)
+    detail::reserveLarge(geometry.points, n);
+  else
+    reservePoints(geometry, roles, n);
+  geometry.points.resize(n);
+  if (!plain && roles.normal[0] >= 0)
+    geometry.normals.resize(n);
+  if (!plain && roles.rgb >= 0)
+    geometry.colors.resize(n);
+
+  // Where each field's first value goes (one field feeds at most one role).
+  enum class Target
+  {
+    none,
+    point,
+    normal,
+    color
+  };
+  struct FieldTarget
+  {
+    Target target = Target::none;
+    int component = 0;
+    std::size_t begin = 0, end = 0;  // the field's bytes in the decompressed data
+  };
+  std::vector<FieldTarget> targets(header.fields.size());
+  for (std::size_t k = 0; k < header.fields.size(); ++k) {
+    const PcdField& f = header.fields[k];
+    targets[k].begin = n * f.offset;
+    targets[k].end = targets[k].begin + n * f.size * f.count;
+  }
+  for (int c = 0; c < 3; ++c) {
+    targets[roles.xyz[c]].target = Target::point;
+    targets[roles.xyz[c]].component = c;
+    if (!plain && roles.normal[0] >= 0) {
+      targets[roles.normal[c]].target = Target::normal;
+      targets[roles.normal[c]].component = c;
+    }
+  }
+  if (!plain && roles.rgb >= 0)
+    targets[roles.rgb].target = Target::color;
+
+  Eigen::Vector3f* points = geometry.points.data();
+  Eigen::Vector3f* normals = geometry.normals.data();
+  Eigen::Matrix<std::uint8_t, 3, 1>* colors = geometry.colors.data();
+  // As the buffered reader did: a plain float copy for plain x y z, else the general conversion.
+  auto store = [&](const FieldTarget& t, const PcdField& f, std::size_t i, const unsigned char* p) {
+    switch (t.target) {
+    case Target::point:
+      if (plain)
+        std::memcpy(&points[i][t.component], p, sizeof(float));
+      else
+        points[i][t.component] = toFloat(loadValue(p, f));
+      break;
+    case Target::normal:
+      normals[i][t.component] = toFloat(loadValue(p, f));
+      break;
+    case Target::color: {
+      std::uint32_t bits;
+      std::memcpy(&bits, p, sizeof(bits));
+      colors[i] = unpackColor(bits);
+      break;
+    }
+    case Target::none:
+      break;
+    }
+  };
+  std::size_t field = 0;
+  auto consume = [&](const unsigned char* data, std::size_t size, std::size_t offset) {
+    std::size_t pos = offset;
+    const std::size_t end = offset + size;
+    while (pos < end) {
+      while (pos >= targets[field].end)
+        ++field;
+      const FieldTarget& t = targets[field];
+      const PcdField& f = header.fields[field];
+      const std::size_t stop = std::min(end, t.end);
+      if (t.target == Target::none) {
+        pos = stop;
+        continue;
+      }
+      const std::size_t element = f.size * f.count;
+      std::size_t i = (pos - t.begin) / element;
+      std::size_t within = pos - t.begin - i * element;  // 0: at a value; else inside its tail
+      while (pos < stop) {
+        if (within == 0) {
+          if (f.size > stop - pos)
+            return pos - offset;  // the value continues in the next piece
+          store(t, f, i, data + (pos - offset));
+          within = f.size;
+          pos += f.size;
+        }
+        const std::size_t skip = std::min(element - within, stop - pos);
+        pos += skip;
+        within += skip;
+        if (within == element) {
+          within = 0;
+          ++i;
+        }
+      }
+    }
+    return pos - offset;
+  };
+  if (!detail::lzfDecompressStreaming(data + 8, compressed, static_cast<std::size_t>(expected),
+                                      consume))
+    fail(name, "corrupt binary_compressed PCD data (LZF decompression failed)");
 }
 }  // namespace
 
 Geometry
-readPcd(const std::string& bytes, const std::string& name, const ReadLimits& limits)
+readPcd(std::string_view bytes, const std::string& name, const ReadLimits& limits)
 {
   const PcdHeader header = parseHeader(bytes, name);
   const FieldRoles roles = findRoles(header, name);

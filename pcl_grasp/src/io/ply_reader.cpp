@@ -153,7 +153,7 @@ struct PlyHeader
 };
 
 PlyHeader
-parseHeader(const std::string& bytes, const std::string& name)
+parseHeader(std::string_view bytes, const std::string& name)
 {
   PlyHeader header;
   std::size_t pos = 0, line_number = 0;
@@ -258,7 +258,7 @@ parseHeader(const std::string& bytes, const std::string& name)
 class PlyDataReader
 {
 public:
-  PlyDataReader(const std::string& bytes, const PlyHeader& header, const std::string& name)
+  PlyDataReader(std::string_view bytes, const PlyHeader& header, const std::string& name)
   : bytes_(bytes), name_(name), pos_(header.data_offset),
     ascii_(header.encoding == PlyEncoding::ascii),
     tokens_(std::string_view(bytes).substr(std::min(header.data_offset, bytes.size())), name,
@@ -368,7 +368,7 @@ private:
     return v;
   }
 
-  const std::string& bytes_;
+  std::string_view bytes_;
   const std::string& name_;
   std::size_t pos_;
   bool ascii_;
@@ -404,7 +404,7 @@ failTruncated(const std::string& name, const PlyElement& element, std::uint64_t 
 }  // namespace
 
 Geometry
-readPly(const std::string& bytes, const std::string& name, const ReadLimits& limits)
+readPly(std::string_view bytes, const std::string& name, const ReadLimits& limits)
 {
   const PlyHeader header = parseHeader(bytes, name);
   PlyDataReader data(bytes, header, name);
@@ -448,15 +448,16 @@ readPly(const std::string& bytes, const std::string& name, const ReadLimits& lim
     const bool is_face = element.name == "face";
     if (is_vertex) {
       detail::checkElementLimit(element.count, limits, name, "vertices");
-      geometry.points.reserve(element.count);
+      detail::reserveLarge(geometry.points, element.count);
       if (has_normals)
-        geometry.normals.reserve(element.count);
+        detail::reserveLarge(geometry.normals, element.count);
       if (has_colors)
-        geometry.colors.reserve(element.count);
+        detail::reserveLarge(geometry.colors, element.count);
     }
     if (is_face) {
       detail::checkElementLimit(element.count, limits, name, "faces");
-      geometry.triangles.reserve(element.count);  // at least one triangle per face, as a rule
+      // At least one triangle per face, as a rule.
+      detail::reserveLarge(geometry.triangles, element.count);
     }
 
     // Per property, not per record: whether it may be the face's index list (name compares).

@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <new>
+#include <utility>
+
+#include <sys/mman.h>
 
 namespace pcl_grasp
 {
@@ -352,6 +357,63 @@ colorChannel(double value, bool is_float)
   if (is_float)
     value *= 255.0;
   return static_cast<std::uint8_t>(std::clamp(std::round(value), 0.0, 255.0));
+}
+
+void
+adviseHugePages(const void* data, std::size_t bytes)
+{
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t kHugePage = 2u << 20;
+  const auto first = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t begin = (first + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t end = (first + bytes) & ~(kHugePage - 1);
+  if (end > begin)
+    ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+ZeroedMemory::ZeroedMemory(std::size_t bytes)
+{
+  constexpr std::size_t kHugePage = 2u << 20;
+  if (bytes < kHugePage) {
+    data_ = std::calloc(bytes > 0 ? bytes : 1, 1);
+    if (!data_)
+      throw std::bad_alloc();
+    return;
+  }
+  // Rounded up to whole huge pages and aligned to one, which transparent huge pages need.
+  const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+  mapped_bytes_ = rounded + kHugePage;
+  mapping_ = ::mmap(nullptr, mapped_bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
+                    -1, 0);
+  if (mapping_ == MAP_FAILED) {
+    mapping_ = nullptr;
+    throw std::bad_alloc();
+  }
+  const auto address = reinterpret_cast<std::uintptr_t>(mapping_);
+  data_ = reinterpret_cast<void*>((address + kHugePage - 1) / kHugePage * kHugePage);
+#ifdef MADV_HUGEPAGE
+  ::madvise(data_, rounded, MADV_HUGEPAGE);  // a hint: without it the memory is just slower
+#endif
+}
+
+ZeroedMemory::~ZeroedMemory()
+{
+  if (mapping_)
+    ::munmap(mapping_, mapped_bytes_);
+  else
+    std::free(data_);
+}
+
+void
+ZeroedMemory::swap(ZeroedMemory& other) noexcept
+{
+  std::swap(data_, other.data_);
+  std::swap(mapping_, other.mapping_);
+  std::swap(mapped_bytes_, other.mapped_bytes_);
 }
 
 }  // namespace detail

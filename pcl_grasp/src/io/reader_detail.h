@@ -131,6 +131,44 @@ maxCollected(const ReadLimits& limits)
  * clamped. */
 std::uint8_t colorChannel(double value, bool is_float);
 
+/** Advises the kernel to back the whole 2 MiB pages inside [data, data + bytes) with transparent
+ * huge pages. Only a hint, for large buffers not yet written: faulting fresh memory in 4 KiB pages
+ * was a large part of the load time of files with millions of points. */
+void adviseHugePages(const void* data, std::size_t bytes);
+
+/** v.reserve(n) (n already bounded by the caller), with the new buffer advised onto huge pages. */
+template <typename T>
+void
+reserveLarge(std::vector<T>& v, std::size_t n)
+{
+  const bool grows = n > v.capacity();
+  v.reserve(n);
+  if (grows)
+    adviseHugePages(v.data(), v.capacity() * sizeof(T));
+}
+
+/** Zero-filled scratch memory for a large table that is accessed at random (the STL welder's).
+ *
+ * From 2 MiB up it is mapped directly and advised onto transparent huge pages: at millions of
+ * entries each lookup otherwise misses the TLB too, which on a virtual machine costs more than the
+ * cache miss. Smaller blocks come from calloc. Throws std::bad_alloc when out of memory. */
+class ZeroedMemory
+{
+public:
+  ZeroedMemory() = default;
+  explicit ZeroedMemory(std::size_t bytes);
+  ~ZeroedMemory();
+  ZeroedMemory(const ZeroedMemory&) = delete;
+  ZeroedMemory& operator=(const ZeroedMemory&) = delete;
+  void swap(ZeroedMemory& other) noexcept;
+  void* data() const { return data_; }
+
+private:
+  void* data_ = nullptr;
+  void* mapping_ = nullptr;  // the whole mapping (data_ is aligned inside it), or null: calloc
+  std::size_t mapped_bytes_ = 0;
+};
+
 }  // namespace detail
 }  // namespace io
 }  // namespace pcl_grasp

@@ -19,9 +19,9 @@ constexpr std::size_t kBinaryTriangleBytes = 50;
 
 /** Merges bitwise-identical corners into one vertex (STL stores every corner separately).
  *
- * An open-addressing table (linear probing, at most 70 % full) of vertex indices, compared against
- * the points already collected: one flat 4-byte-per-slot allocation instead of a node per vertex,
- * which matters at millions of corners. */
+ * An open-addressing table (linear probing, at most 70 % full) whose slots hold a vertex's key
+ * bits next to its index: a lookup touches one slot (16 bytes) and never the collected points,
+ * which at millions of corners are far out of cache. */
 class VertexWelder
 {
 public:
@@ -33,8 +33,15 @@ public:
     std::size_t capacity = kMinCapacity;
     while (!fits(expected_vertices, capacity))
       capacity *= 2;
-    slots_.assign(capacity, -1);
-    mask_ = capacity - 1;
+    allocate(capacity);
+  }
+
+  /** Where p's lookup starts reading the table, to prefetch (a hint only: the table may grow
+   * before the lookup). The caller prefetches: GCC 12 dropped a __builtin_prefetch made here, in a
+   * function it had found to be pure. */
+  const void* slotAddress(const Eigen::Vector3f& p) const
+  {
+    return &slots_[hash(keyOf(p)) & mask_];
   }
 
   int index(const Eigen::Vector3f& p)
@@ -42,26 +49,38 @@ public:
     const Key key = keyOf(p);
     std::size_t slot = hash(key) & mask_;
     for (;;) {
-      const int found = slots_[slot];
-      if (found < 0)
+      const Slot& found = slots_[slot];
+      if (found.stored == 0)
         break;
-      if (keyOf(geometry_.points[found]) == key)
-        return found;
+      if (sameKey(found, key))
+        return static_cast<int>(found.stored - 1);
       slot = (slot + 1) & mask_;
     }
     if (geometry_.points.size() >= detail::maxCollected(limits_))
       detail::checkElementLimit(geometry_.points.size() + 1, limits_, name_, "vertices");
     const int added = static_cast<int>(geometry_.points.size());
-    slots_[slot] = added;
+    slots_[slot] = {key, static_cast<std::uint32_t>(added) + 1};
     geometry_.points.push_back(p);
-    if (!fits(geometry_.points.size() + 1, slots_.size()))
+    if (!fits(geometry_.points.size() + 1, capacity_))
       grow();
     return added;
   }
 
 private:
   using Key = std::array<std::uint32_t, 3>;
+  struct Slot
+  {
+    Key key;
+    std::uint32_t stored;  // vertex index + 1, or 0 for an empty slot (zero-filled memory)
+  };
   static constexpr std::size_t kMinCapacity = 1024;
+
+  /** True when the slot holds a vertex with this key. */
+  static bool sameKey(const Slot& slot, const Key& key)
+  {
+    return slot.stored != 0 && slot.key[0] == key[0] && slot.key[1] == key[1] &&
+           slot.key[2] == key[2];
+  }
 
   static bool fits(std::size_t entries, std::size_t capacity)
   {
@@ -89,22 +108,38 @@ private:
     return static_cast<std::size_t>(h);
   }
 
+  void allocate(std::size_t capacity)
+  {
+    detail::ZeroedMemory(capacity * sizeof(Slot)).swap(memory_);
+    slots_ = static_cast<Slot*>(memory_.data());
+    capacity_ = capacity;
+    mask_ = capacity - 1;
+  }
+
   void grow()
   {
-    slots_.assign(slots_.size() * 2, -1);
-    mask_ = slots_.size() - 1;
-    for (std::size_t i = 0; i < geometry_.points.size(); ++i) {
-      std::size_t slot = hash(keyOf(geometry_.points[i])) & mask_;
-      while (slots_[slot] >= 0)
+    detail::ZeroedMemory old;
+    old.swap(memory_);
+    const Slot* old_slots = slots_;
+    const std::size_t old_capacity = capacity_;
+    allocate(capacity_ * 2);
+    for (std::size_t i = 0; i < old_capacity; ++i) {
+      const Slot& entry = old_slots[i];
+      if (entry.stored == 0)
+        continue;
+      std::size_t slot = hash(entry.key) & mask_;
+      while (slots_[slot].stored != 0)
         slot = (slot + 1) & mask_;
-      slots_[slot] = static_cast<int>(i);
+      slots_[slot] = entry;
     }
   }
 
   Geometry& geometry_;
   const ReadLimits& limits_;
   const std::string& name_;
-  std::vector<int> slots_;  // vertex index, or -1 for an empty slot
+  detail::ZeroedMemory memory_;
+  Slot* slots_ = nullptr;
+  std::size_t capacity_ = 0;
   std::size_t mask_ = 0;
 };
 
@@ -136,7 +171,7 @@ loadLittleEndianFloat(const unsigned char* b)
 }
 
 Geometry
-readBinaryStl(const std::string& bytes, const std::string& name, const ReadLimits& limits)
+readBinaryStl(std::string_view bytes, const std::string& name, const ReadLimits& limits)
 {
   if (bytes.size() < kBinaryHeaderBytes)
     fail(name, "truncated: a binary STL needs an 84-byte header, the file has " +
@@ -152,24 +187,37 @@ readBinaryStl(const std::string& bytes, const std::string& name, const ReadLimit
   Geometry geometry;
   // A closed mesh has about half as many vertices as triangles; n is backed by the file's bytes.
   const std::size_t expected_vertices = static_cast<std::size_t>(n / 2 + n / 32 + 16);
-  geometry.points.reserve(expected_vertices);
+  detail::reserveLarge(geometry.points, expected_vertices);
   VertexWelder welder(geometry, limits, name, expected_vertices);
+  detail::reserveLarge(geometry.triangles, static_cast<std::size_t>(n));
   geometry.triangles.resize(static_cast<std::size_t>(n));
   Eigen::Vector3i* triangles = geometry.triangles.data();
+  auto cornerOf = [data](std::uint64_t t, int c) -> Eigen::Vector3f {
+    const unsigned char* corner =
+        data + kBinaryHeaderBytes + t * kBinaryTriangleBytes + 12 * (c + 1);  // after the normal
+    return {loadLittleEndianFloat(corner), loadLittleEndianFloat(corner + 4),
+            loadLittleEndianFloat(corner + 8)};
+  };
+  // The lookups of a large mesh miss the cache; starting those of a triangle a few ahead overlaps
+  // them instead of waiting for each in turn.
+  constexpr std::uint64_t kPrefetchAhead = 24;
   for (std::uint64_t t = 0; t < n; ++t) {
-    const unsigned char* record = data + kBinaryHeaderBytes + t * kBinaryTriangleBytes;
+    // The file's bytes too: the CPU's own prefetcher stops at every 4 KiB page of the mapping.
+    if (t + 4 * kPrefetchAhead < n)
+      __builtin_prefetch(data + kBinaryHeaderBytes +
+                         (t + 4 * kPrefetchAhead) * kBinaryTriangleBytes);
+    if (t + kPrefetchAhead < n)
+      for (int c = 0; c < 3; ++c)
+        __builtin_prefetch(welder.slotAddress(cornerOf(t + kPrefetchAhead, c)));
     Eigen::Vector3i& triangle = triangles[t];
-    for (int c = 0; c < 3; ++c) {
-      const unsigned char* corner = record + 12 * (c + 1);  // after the facet normal
-      triangle[c] = welder.index({loadLittleEndianFloat(corner), loadLittleEndianFloat(corner + 4),
-                                  loadLittleEndianFloat(corner + 8)});
-    }
+    for (int c = 0; c < 3; ++c)
+      triangle[c] = welder.index(cornerOf(t, c));
   }
   return geometry;
 }
 
 Geometry
-readAsciiStl(const std::string& bytes, const std::string& name, const ReadLimits& limits)
+readAsciiStl(std::string_view bytes, const std::string& name, const ReadLimits& limits)
 {
   Geometry geometry;
   VertexWelder welder(geometry, limits, name);
@@ -248,7 +296,7 @@ readAsciiStl(const std::string& bytes, const std::string& name, const ReadLimits
 }  // namespace
 
 Geometry
-readStl(const std::string& bytes, const std::string& name, const ReadLimits& limits)
+readStl(std::string_view bytes, const std::string& name, const ReadLimits& limits)
 {
   // Some binary STLs start with "solid" too; their float data is never all text.
   const bool starts_solid =

@@ -6,7 +6,7 @@
   template pcl::PointCloud<T>::Ptr pcl_grasp::io::loadObject<T>(                                   \
       const std::string&, const pcl_grasp::io::LoadOptions&, pcl_grasp::io::LoadReport*);      \
   template pcl::PointCloud<T>::Ptr pcl_grasp::io::loadObjectFromBuffer<T>(                         \
-      const std::string&, pcl_grasp::io::FileFormat, const std::string&,                           \
+      std::string_view, pcl_grasp::io::FileFormat, const std::string&,                             \
       const pcl_grasp::io::LoadOptions&, pcl_grasp::io::LoadReport*);
 
 PCL_GRASP_INSTANTIATE_LOAD_OBJECT(pcl::PointXYZ)

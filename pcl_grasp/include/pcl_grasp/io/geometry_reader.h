@@ -3,6 +3,7 @@
 #include <pcl_grasp/io/geometry.h>
 
 #include <string>
+#include <string_view>
 
 namespace pcl_grasp
 {
@@ -17,7 +18,7 @@ Geometry readGeometry(const std::string& path, const ReadLimits& limits = {});
 
 /** Reads geometry from bytes already in memory; name is used in messages only. Used by
  * readGeometry, and by fuzzers. */
-Geometry readGeometryFromBuffer(const std::string& bytes, FileFormat format,
+Geometry readGeometryFromBuffer(std::string_view bytes, FileFormat format,
                                 const std::string& name, const ReadLimits& limits = {});
 
 /** Reads a whole file into memory after checking that it exists, is a regular file, is not empty

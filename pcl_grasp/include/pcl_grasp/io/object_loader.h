@@ -5,6 +5,7 @@
 #include <pcl/point_cloud.h>
 
 #include <string>
+#include <string_view>
 
 namespace pcl_grasp
 {
@@ -38,7 +39,7 @@ loadObject(const std::string& path, const LoadOptions& options = {}, LoadReport*
  * is used in messages only. Throws InputError "<name>: ..." as loadObject does. */
 template <typename PointT>
 typename pcl::PointCloud<PointT>::Ptr
-loadObjectFromBuffer(const std::string& bytes, FileFormat format, const std::string& name,
+loadObjectFromBuffer(std::string_view bytes, FileFormat format, const std::string& name,
                      const LoadOptions& options = {}, LoadReport* report = nullptr);
 
 }  // namespace io

@@ -3,6 +3,7 @@
 #include <pcl_grasp/io/geometry.h>
 
 #include <string>
+#include <string_view>
 
 namespace pcl_grasp
 {
@@ -16,7 +17,7 @@ namespace io
  *
  * Throws InputError "<name>: <problem>" for malformed, truncated or inconsistent content,
  * out-of-range face indices, or a file with no (finite) points. */
-Geometry readOff(const std::string& bytes, const std::string& name, const ReadLimits& limits = {});
+Geometry readOff(std::string_view bytes, const std::string& name, const ReadLimits& limits = {});
 
 }  // namespace io
 }  // namespace pcl_grasp

@@ -9,6 +9,7 @@
 #include <pcl/point_types.h>
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <memory>
 
@@ -18,6 +19,10 @@ namespace io
 {
 namespace detail
 {
+/** Advises the kernel to back the whole 2 MiB pages inside a large buffer not yet written with
+ * transparent huge pages (a hint; defined with the readers). */
+void adviseHugePages(const void* data, std::size_t bytes);
+
 /** Colour at a point inside triangle tri of a mesh, interpolated from its corners' colours. */
 inline Eigen::Vector3f
 interpolateColor(const Geometry& geometry, std::size_t tri, const Eigen::Vector3f& p)
@@ -100,6 +105,8 @@ cloudFromGeometry(Geometry geometry, const std::string& name, const LoadOptions&
   }
   else {
     // Sized once and filled in place: no per-point growth checks or reallocation.
+    cloud->points.reserve(geometry.points.size());
+    adviseHugePages(cloud->points.data(), cloud->points.capacity() * sizeof(PointT));
     cloud->resize(geometry.points.size());
     const bool file_normals = !geometry.normals.empty();
     for (std::size_t i = 0; i < geometry.points.size(); ++i) {
@@ -143,7 +150,7 @@ loadObject(const std::string& path, const LoadOptions& options, LoadReport* repo
 
 template <typename PointT>
 typename pcl::PointCloud<PointT>::Ptr
-loadObjectFromBuffer(const std::string& bytes, FileFormat format, const std::string& name,
+loadObjectFromBuffer(std::string_view bytes, FileFormat format, const std::string& name,
                      const LoadOptions& options, LoadReport* report)
 {
   validateLoadOptions(options);
