@@ -398,30 +398,39 @@ TEST(CylinderHandleEstimation, RadialErrorSumIsThePlainLoop)
   }
 }
 
+namespace
+{
+/** Sutherland-Hodgman as the textbook (and the symmetry search at first) has it: the reference
+ * the fast intersectConvex must match bit for bit. */
+std::vector<Eigen::Vector2d>
+plainSutherlandHodgman(const std::vector<Eigen::Vector2d>& subject,
+                       const std::vector<Eigen::Vector2d>& clip)
+{
+  using pcl_grasp::cylinder_handle_detail::cross;
+  std::vector<Eigen::Vector2d> output = subject, input;
+  for (std::size_t e = 0, m = clip.size(); e < m && !output.empty(); ++e) {
+    input.swap(output);
+    output.clear();
+    for (std::size_t i = 0, n = input.size(); i < n; ++i) {
+      const Eigen::Vector2d& p = input[i];
+      const Eigen::Vector2d& q = input[(i + 1) % n];
+      const double sp = cross(clip[e], clip[(e + 1) % m], p);
+      const double sq = cross(clip[e], clip[(e + 1) % m], q);
+      if (sp >= 0.0)
+        output.push_back(p);
+      if ((sp >= 0.0) != (sq >= 0.0))
+        output.push_back(p + (q - p) * (sp / (sp - sq)));
+    }
+  }
+  return output;
+}
+
+}  // namespace
+
 TEST(CylinderHandleEstimation, IntersectConvexIsPlainSutherlandHodgman)
 {
   using pcl_grasp::cylinder_handle_detail::convexHull2D;
-  using pcl_grasp::cylinder_handle_detail::cross;
-  // The textbook loop, as the symmetry search first had it.
-  const auto plain = [](const std::vector<Eigen::Vector2d>& subject,
-                        const std::vector<Eigen::Vector2d>& clip) {
-    std::vector<Eigen::Vector2d> output = subject, input;
-    for (std::size_t e = 0, m = clip.size(); e < m && !output.empty(); ++e) {
-      input.swap(output);
-      output.clear();
-      for (std::size_t i = 0, n = input.size(); i < n; ++i) {
-        const Eigen::Vector2d& p = input[i];
-        const Eigen::Vector2d& q = input[(i + 1) % n];
-        const double sp = cross(clip[e], clip[(e + 1) % m], p);
-        const double sq = cross(clip[e], clip[(e + 1) % m], q);
-        if (sp >= 0.0)
-          output.push_back(p);
-        if ((sp >= 0.0) != (sq >= 0.0))
-          output.push_back(p + (q - p) * (sp / (sp - sq)));
-      }
-    }
-    return output;
-  };
+  const auto plain = plainSutherlandHodgman;
   std::mt19937_64 engine(13);
   std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
   for (int trial = 0; trial < 200; ++trial) {
@@ -442,26 +451,7 @@ TEST(CylinderHandleEstimation, IntersectConvexIsPlainSutherlandHodgman)
 
 TEST(CylinderHandleEstimation, IntersectConvexMatchesPlainSutherlandHodgmanOnLargeMirroredOutlines)
 {
-  using pcl_grasp::cylinder_handle_detail::cross;
-  const auto plain = [](const std::vector<Eigen::Vector2d>& subject,
-                        const std::vector<Eigen::Vector2d>& clip) {
-    std::vector<Eigen::Vector2d> output = subject, input;
-    for (std::size_t e = 0, m = clip.size(); e < m && !output.empty(); ++e) {
-      input.swap(output);
-      output.clear();
-      for (std::size_t i = 0, n = input.size(); i < n; ++i) {
-        const Eigen::Vector2d& p = input[i];
-        const Eigen::Vector2d& q = input[(i + 1) % n];
-        const double sp = cross(clip[e], clip[(e + 1) % m], p);
-        const double sq = cross(clip[e], clip[(e + 1) % m], q);
-        if (sp >= 0.0)
-          output.push_back(p);
-        if ((sp >= 0.0) != (sq >= 0.0))
-          output.push_back(p + (q - p) * (sp / (sp - sq)));
-      }
-    }
-    return output;
-  };
+  const auto plain = plainSutherlandHodgman;
   // The symmetry search's case: a round outline of many vertices (several 64-bit words of
   // inside flags) against its own mirror image, which cuts a sliver at nearly every edge.
   std::mt19937_64 engine(5);

@@ -17,10 +17,66 @@ namespace detail
  * reference expands to at most 264 bytes). */
 constexpr std::size_t kMaxLzfExpansion = 88;
 
+// The format of Marc Lehmann's liblzf (as used by PCL): a control byte below 32 starts a run of
+// ctrl + 1 literal bytes; otherwise its top 3 bits (7 = extended by the next byte) give the length
+// - 2 of a back reference whose distance - 1 is the low 5 bits and the next byte.
+
+/** Decodes the control unit at in[ip] (ip moves past it) into out, which lies op bytes into the
+ * decompressed data (a back reference reads the bytes before out) of at most out_size bytes.
+ * Returns the bytes written (every unit writes at least one), or 0 if the unit is corrupt or
+ * does not fit. */
+inline std::size_t
+lzfDecodeUnit(const unsigned char* in, std::size_t in_size, std::size_t& ip, unsigned char* out,
+              std::size_t op, std::size_t out_size)
+{
+  const unsigned int ctrl = in[ip++];
+  if (ctrl < 32) {
+    const std::size_t length = ctrl + 1;
+    if (length > in_size - ip || length > out_size - op)
+      return 0;
+    std::memcpy(out, in + ip, length);
+    ip += length;
+    return length;
+  }
+  std::size_t length = ctrl >> 5;
+  if (length == 7) {
+    if (ip >= in_size)
+      return 0;
+    length += in[ip++];
+  }
+  if (ip >= in_size)
+    return 0;
+  const std::size_t distance = ((ctrl & 0x1f) << 8) + in[ip++] + 1;
+  length += 2;
+  if (distance > op || length > out_size - op)
+    return 0;
+  if (distance >= length) {
+    std::memcpy(out, out - distance, length);
+  }
+  else {
+    // Byte by byte: the source overlaps what is being written (a run).
+    const unsigned char* source = out - distance;
+    for (std::size_t k = 0; k < length; ++k)
+      out[k] = source[k];
+  }
+  return length;
+}
+
 /** Decompresses in into out, bounds-checking every read and write; returns the bytes written, or
  * 0 if the data is corrupt or does not fit into out_size. */
-std::size_t lzfDecompress(const unsigned char* in, std::size_t in_size, unsigned char* out,
-                          std::size_t out_size);
+inline std::size_t
+lzfDecompress(const unsigned char* in, std::size_t in_size, unsigned char* out,
+              std::size_t out_size)
+{
+  std::size_t ip = 0, op = 0;
+  while (ip < in_size) {
+    const std::size_t written = lzfDecodeUnit(in, in_size, ip, out + op, op, out_size);
+    if (written == 0)
+      return 0;
+    op += written;
+  }
+  return op;
+}
 
 /** Decompresses in, which must decompress to exactly out_size bytes, through a small sliding
  * window instead of a buffer of out_size bytes (fresh memory, slow to fault in at millions of
@@ -57,39 +113,11 @@ lzfDecompressStreaming(const unsigned char* in, std::size_t in_size, std::size_t
       std::memmove(window.get(), window.get() + (keep_from - base), op - keep_from);
       base = keep_from;
     }
-    unsigned char* out = window.get() + (op - base);
-    const unsigned int ctrl = in[ip++];
-    if (ctrl < 32) {
-      const std::size_t length = ctrl + 1;
-      if (length > in_size - ip || length > out_size - op)
-        return false;
-      std::memcpy(out, in + ip, length);
-      ip += length;
-      op += length;
-      continue;
-    }
-    std::size_t length = ctrl >> 5;
-    if (length == 7) {
-      if (ip >= in_size)
-        return false;
-      length += in[ip++];
-    }
-    if (ip >= in_size)
+    const std::size_t written =
+        lzfDecodeUnit(in, in_size, ip, window.get() + (op - base), op, out_size);
+    if (written == 0)
       return false;
-    const std::size_t distance = ((ctrl & 0x1f) << 8) + in[ip++] + 1;
-    length += 2;
-    if (distance > op || length > out_size - op)
-      return false;
-    if (distance >= length) {
-      std::memcpy(out, out - distance, length);
-    }
-    else {
-      // Byte by byte: the source overlaps what is being written (a run).
-      const unsigned char* source = out - distance;
-      for (std::size_t k = 0; k < length; ++k)
-        out[k] = source[k];
-    }
-    op += length;
+    op += written;
   }
   if (op != out_size)
     return false;
