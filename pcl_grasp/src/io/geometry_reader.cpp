@@ -55,11 +55,11 @@ checkedFileSize(const std::string& path, const ReadLimits& limits)
   return size;
 }
 
-/** Reads the whole file into bytes (resized to the file size; its capacity is reused). */
+/** Reads the whole file, of size bytes as checkedFileSize found, into bytes (resized to the file
+ * size; its capacity is reused). */
 void
-readFileInto(const std::string& path, const ReadLimits& limits, std::string& bytes)
+readFileInto(const std::string& path, std::uintmax_t size, std::string& bytes)
 {
-  const std::uintmax_t size = checkedFileSize(path, limits);
   std::ifstream in(path, std::ios::binary);
   if (!in)
     detail::fail(path, std::string("cannot open: ") + std::strerror(errno));
@@ -144,7 +144,7 @@ std::string
 readFileBytes(const std::string& path, const ReadLimits& limits)
 {
   std::string bytes;
-  readFileInto(path, limits, bytes);
+  readFileInto(path, checkedFileSize(path, limits), bytes);
   return bytes;
 }
 
@@ -201,7 +201,7 @@ readGeometry(const std::string& path, const ReadLimits& limits)
   }
   ScratchBuffer scratch;
   std::string& bytes = scratch.bytes();
-  readFileInto(path, limits, bytes);
+  readFileInto(path, size, bytes);
   const FileFormat format = detail::detectFormat(path, bytes);
   return readGeometryFromBuffer(bytes, format, path, limits);
 }

@@ -5,6 +5,7 @@
 
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/io/geometry.h>
+#include <pcl_grasp/io/impl/large_buffers.hpp>
 
 #include <cstddef>
 #include <algorithm>
@@ -130,22 +131,6 @@ maxCollected(const ReadLimits& limits)
 /** 8-bit colour channel from a file value: integers as they are, floats in [0, 1] scaled by 255;
  * clamped. */
 std::uint8_t colorChannel(double value, bool is_float);
-
-/** Advises the kernel to back the whole 2 MiB pages inside [data, data + bytes) with transparent
- * huge pages. Only a hint, for large buffers not yet written: faulting fresh memory in 4 KiB pages
- * was a large part of the load time of files with millions of points. */
-void adviseHugePages(const void* data, std::size_t bytes);
-
-/** v.reserve(n) (n already bounded by the caller), with the new buffer advised onto huge pages. */
-template <typename T>
-void
-reserveLarge(std::vector<T>& v, std::size_t n)
-{
-  const bool grows = n > v.capacity();
-  v.reserve(n);
-  if (grows)
-    adviseHugePages(v.data(), v.capacity() * sizeof(T));
-}
 
 /** Zero-filled scratch memory for a large table that is accessed at random (the STL welder's).
  *

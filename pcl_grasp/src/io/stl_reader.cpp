@@ -75,11 +75,10 @@ private:
   };
   static constexpr std::size_t kMinCapacity = 1024;
 
-  /** True when the slot holds a vertex with this key. */
+  /** True when the (occupied) slot holds the vertex with this key. */
   static bool sameKey(const Slot& slot, const Key& key)
   {
-    return slot.stored != 0 && slot.key[0] == key[0] && slot.key[1] == key[1] &&
-           slot.key[2] == key[2];
+    return slot.key[0] == key[0] && slot.key[1] == key[1] && slot.key[2] == key[2];
   }
 
   static bool fits(std::size_t entries, std::size_t capacity)

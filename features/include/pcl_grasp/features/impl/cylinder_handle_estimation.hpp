@@ -260,6 +260,11 @@ sidesNearLine(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
     inside.back() = (std::uint64_t{1} << (n % 64)) - 1;
   if (least_side >= margin)
     return true;
+  const auto markOutside = [&](std::size_t i) {
+    if (!(sides[i] >= 0.0))
+      inside[i >> 6] &= ~(std::uint64_t{1} << (i & 63));
+  };
+  markOutside(least);
   // Out from the least side while the sides stay below the margin; the first vertex past on
   // either end has its side computed too (a crossing may need it).
   std::size_t run = 1;
@@ -274,20 +279,9 @@ sidesNearLine(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
         return false;
       if (!(next < margin))
         break;
+      markOutside(j);
       i = j;
     }
-  }
-  for (std::size_t i = least, count = 0;; i = step(i, true)) {
-    if (!(sides[i] >= 0.0))
-      inside[i >> 6] &= ~(std::uint64_t{1} << (i & 63));
-    if (!(sides[i] < margin) || ++count > n)
-      break;
-  }
-  for (std::size_t i = least, count = 0;; i = step(i, false)) {
-    if (!(sides[i] >= 0.0))
-      inside[i >> 6] &= ~(std::uint64_t{1} << (i & 63));
-    if (!(sides[i] < margin) || ++count > n)
-      break;
   }
   return true;
 }

@@ -13,10 +13,6 @@ namespace pcl_grasp
 {
 namespace order_statistics
 {
-/** The k-th and (k + 1)-th smallest of values (the k-th twice if it is the last), the values
- * std::nth_element and std::min_element give. For many values, a sorted strided sample picks a
- * threshold past which the two lie (checked by counting) and only the values past it are
- * selected, so a quantile near either end costs one pass instead of a full selection. */
 namespace detail
 {
 /** The rank-th and next smallest of v[0, size), reordering them. */
@@ -38,8 +34,43 @@ room(std::vector<double>& scratch, std::size_t n)
     scratch.resize(n);
   return scratch.data();
 }
+
+/** The pair of orderPair(values, k) selected from only the values up to threshold (low_side) or
+ * from threshold up, into scratch; false, with pair untouched, when too few values lie there to
+ * hold the pair (the threshold was too tight). Every value is written and only those past the
+ * threshold kept: no branch to mispredict. */
+inline bool
+pairPast(const std::vector<double>& values, std::size_t k, bool low_side, double threshold,
+         std::vector<double>& scratch, std::pair<double, double>& pair)
+{
+  const std::size_t n = values.size();
+  double* kept = room(scratch, n);
+  std::size_t count = 0;
+  if (low_side) {
+    for (const double v : values) {
+      kept[count] = v;
+      count += v <= threshold;
+    }
+    if (count < std::min(n, k + 2))
+      return false;
+    pair = pairOf(kept, count, k);
+    return true;
+  }
+  for (const double v : values) {
+    kept[count] = v;
+    count += v >= threshold;
+  }
+  if (count < n - k)
+    return false;
+  pair = pairOf(kept, count, k - (n - count));
+  return true;
+}
 }  // namespace detail
 
+/** The k-th and (k + 1)-th smallest of values (the k-th twice if it is the last), the values
+ * std::nth_element and std::min_element give. For many values, a sorted strided sample picks a
+ * threshold past which the two lie (checked by counting) and only the values past it are
+ * selected, so a quantile near either end costs one pass instead of a full selection. */
 inline std::pair<double, double>
 orderPair(const std::vector<double>& values, std::size_t k, std::vector<double>& scratch)
 {
@@ -62,27 +93,9 @@ orderPair(const std::vector<double>& values, std::size_t k, std::vector<double>&
       // Only one order statistic of the sample is needed, not the sample sorted.
       const std::size_t rank = low_side ? j : kSample - 1 - j;
       std::nth_element(sample.begin(), sample.begin() + rank, sample.end());
-      // Every value is written and only those past the threshold kept: no branch to mispredict.
-      double* kept = detail::room(scratch, n);
-      std::size_t count = 0;
-      if (low_side) {
-        const double threshold = sample[j];
-        for (const double v : values) {
-          kept[count] = v;
-          count += v <= threshold;
-        }
-        if (count >= std::min(n, k + 2))
-          return pairOf(kept, count, k);
-      }
-      else {
-        const double threshold = sample[kSample - 1 - j];
-        for (const double v : values) {
-          kept[count] = v;
-          count += v >= threshold;
-        }
-        if (count >= n - k)
-          return pairOf(kept, count, k - (n - count));
-      }
+      std::pair<double, double> pair;
+      if (detail::pairPast(values, k, low_side, sample[rank], scratch, pair))
+        return pair;
     }
   }
   double* copy = detail::room(scratch, n);
@@ -103,26 +116,10 @@ orderPairNear(const std::vector<double>& values, std::size_t k, bool low_tail, d
   if (k >= n || !(step > 0.0))
     return orderPair(values, k, scratch);
   for (int attempt = 0; attempt < 3; ++attempt, step *= 8.0) {
-    double* kept = detail::room(scratch, n);
-    std::size_t count = 0;
-    if (low_tail) {
-      const double threshold = guess + step;
-      for (const double v : values) {
-        kept[count] = v;
-        count += v <= threshold;
-      }
-      if (count >= std::min(n, k + 2))
-        return detail::pairOf(kept, count, k);
-    }
-    else {
-      const double threshold = guess - step;
-      for (const double v : values) {
-        kept[count] = v;
-        count += v >= threshold;
-      }
-      if (count >= n - k)
-        return detail::pairOf(kept, count, k - (n - count));
-    }
+    std::pair<double, double> pair;
+    if (detail::pairPast(values, k, low_tail, low_tail ? guess + step : guess - step, scratch,
+                         pair))
+      return pair;
   }
   return orderPair(values, k, scratch);
 }

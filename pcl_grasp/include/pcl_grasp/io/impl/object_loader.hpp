@@ -3,6 +3,7 @@
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/filters/mesh_sampler.h>
 #include <pcl_grasp/io/geometry_reader.h>
+#include <pcl_grasp/io/impl/large_buffers.hpp>
 #include <pcl_grasp/io/mesh_loader.h>
 #include <pcl_grasp/io/object_loader.h>
 
@@ -19,10 +20,6 @@ namespace io
 {
 namespace detail
 {
-/** Advises the kernel to back the whole 2 MiB pages inside a large buffer not yet written with
- * transparent huge pages (a hint; defined with the readers). */
-void adviseHugePages(const void* data, std::size_t bytes);
-
 /** Colour at a point inside triangle tri of a mesh, interpolated from its corners' colours. */
 inline Eigen::Vector3f
 interpolateColor(const Geometry& geometry, std::size_t tri, const Eigen::Vector3f& p)
@@ -105,8 +102,7 @@ cloudFromGeometry(Geometry geometry, const std::string& name, const LoadOptions&
   }
   else {
     // Sized once and filled in place: no per-point growth checks or reallocation.
-    cloud->points.reserve(geometry.points.size());
-    adviseHugePages(cloud->points.data(), cloud->points.capacity() * sizeof(PointT));
+    reserveLarge(cloud->points, geometry.points.size());
     cloud->resize(geometry.points.size());
     const bool file_normals = !geometry.normals.empty();
     for (std::size_t i = 0; i < geometry.points.size(); ++i) {
