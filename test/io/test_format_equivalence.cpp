@@ -1,5 +1,5 @@
 // The same geometry written in every format and encoding must read back identically, bit for bit,
-// whether the file is mapped (readGeometry) or already in memory (readGeometryFromBuffer).
+// whether the file is read by readGeometry or is already in memory (readGeometryFromBuffer).
 #include "io_test_helpers.h"
 #include "test_support.h"
 
@@ -126,14 +126,14 @@ save(const std::string& path, const std::string& bytes)
 Geometry
 readBothWays(const std::string& path)
 {
-  const Geometry mapped = io::readGeometry(path);
+  const Geometry read = io::readGeometry(path);
   const std::string bytes = readFile(path);
-  const Geometry buffered = io::readGeometryFromBuffer(bytes, mapped.format, path);
-  EXPECT_EQ(buffered.points, mapped.points);
-  EXPECT_EQ(buffered.triangles, mapped.triangles);
-  EXPECT_EQ(buffered.normals, mapped.normals);
-  EXPECT_EQ(buffered.colors, mapped.colors);
-  return mapped;
+  const Geometry buffered = io::readGeometryFromBuffer(bytes, read.format, path);
+  EXPECT_EQ(buffered.points, read.points);
+  EXPECT_EQ(buffered.triangles, read.triangles);
+  EXPECT_EQ(buffered.normals, read.normals);
+  EXPECT_EQ(buffered.colors, read.colors);
+  return read;
 }
 
 /** Exactly representable point values: multiples of 1/16 (coordinates) and 1/8 (normals). */
@@ -385,8 +385,8 @@ TEST_P(MixedFieldPcd, CompressedReadsAsItsBinaryEncoding)
 
 INSTANTIATE_TEST_SUITE_P(FormatEquivalence, MixedFieldPcd, ::testing::Values(6007, 50021));
 
-// Over 16 MiB, so that readGeometry maps the file instead of reading it.
-TEST(FormatEquivalence, ALargeMappedFileReadsAsItsBytes)
+// Over 16 MiB, so that readGeometry reads the file onto huge pages, not into its retained buffer.
+TEST(FormatEquivalence, ALargeFileReadsAsItsBytes)
 {
   TempDir dir;
   const TriangleMesh mesh = gridMesh(420);

@@ -13,8 +13,6 @@
 #include <fstream>
 
 #include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 namespace pcl_grasp
@@ -23,11 +21,9 @@ namespace io
 {
 namespace
 {
-// Files up to this size are read into the calling thread's retained buffer; larger ones are
-// mapped. Reading a large file copies it into fresh memory (a page fault per 4 KiB, a memset and a
-// copy of every byte; glibc returns such blocks to the OS on free), which dominated the load time
-// of large files. Mapping has a fixed cost instead (munmap flushes the TLB, which on this kind of
-// virtual machine costs about as much as reading a few MiB), so small files are read.
+// Files up to this size are read into the calling thread's retained buffer; larger ones into fresh
+// memory on huge pages, released after parsing. (Mapping large files instead was no faster here,
+// and a mapped file truncated by another process mid-parse kills the reader with SIGBUS.)
 constexpr std::size_t kMaxRetainedBytes = 16u << 20;
 
 /** Checks that path names a non-empty regular file within limits; returns its size. */
@@ -111,32 +107,22 @@ private:
   int fd_;
 };
 
-/** A read-only private mapping of a whole file, unmapped on scope exit. */
-class MappedFile
+/** Reads size bytes of fd into fresh memory advised onto huge pages: a page fault per 2 MiB
+ * instead of one per 4 KiB. Fails naming path when the file holds fewer bytes than that. */
+class LargeFileBytes
 {
 public:
-  /** Maps size bytes of fd; empty() when the mapping failed (the caller then reads the file). */
-  MappedFile(int fd, std::size_t size)
+  LargeFileBytes(int fd, std::size_t size, const std::string& path) : memory_(size), size_(size)
   {
-    void* address = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-    if (address == MAP_FAILED)
-      return;
-    data_ = static_cast<const char*>(address);
-    size_ = size;
+    const std::size_t got = detail::readFully(fd, static_cast<char*>(memory_.data()), size, path);
+    if (got != size)
+      detail::fail(path, "read " + std::to_string(got) + " of " + std::to_string(size) + " bytes");
   }
-  ~MappedFile()
-  {
-    if (data_)
-      ::munmap(const_cast<char*>(data_), size_);
-  }
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
-  bool empty() const { return data_ == nullptr; }
-  std::string_view bytes() const { return {data_, size_}; }
+  std::string_view bytes() const { return {static_cast<const char*>(memory_.data()), size_}; }
 
 private:
-  const char* data_ = nullptr;
-  std::size_t size_ = 0;
+  detail::ZeroedMemory memory_;
+  std::size_t size_;
 };
 }  // namespace
 
@@ -188,16 +174,9 @@ readGeometry(const std::string& path, const ReadLimits& limits)
     const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
     if (fd.get() < 0)
       detail::fail(path, std::string("cannot open: ") + std::strerror(errno));
-    // A file that changed size since the checks, or cannot be mapped, is read below.
-    struct stat info;
-    if (::fstat(fd.get(), &info) == 0 && S_ISREG(info.st_mode) &&
-        static_cast<std::uintmax_t>(info.st_size) == size) {
-      const MappedFile mapped(fd.get(), static_cast<std::size_t>(size));
-      if (!mapped.empty()) {
-        const FileFormat format = detail::detectFormat(path, mapped.bytes());
-        return readGeometryFromBuffer(mapped.bytes(), format, path, limits);
-      }
-    }
+    const LargeFileBytes file(fd.get(), static_cast<std::size_t>(size), path);
+    const FileFormat format = detail::detectFormat(path, file.bytes());
+    return readGeometryFromBuffer(file.bytes(), format, path, limits);
   }
   ScratchBuffer scratch;
   std::string& bytes = scratch.bytes();

@@ -1,14 +1,17 @@
 #include "reader_detail.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <new>
 #include <utility>
 
 #include <sys/mman.h>
+#include <unistd.h>
 
 namespace pcl_grasp
 {
@@ -414,6 +417,23 @@ ZeroedMemory::swap(ZeroedMemory& other) noexcept
   std::swap(data_, other.data_);
   std::swap(mapping_, other.mapping_);
   std::swap(mapped_bytes_, other.mapped_bytes_);
+}
+
+std::size_t
+readFully(int fd, char* data, std::size_t n, const std::string& name)
+{
+  std::size_t got = 0;
+  while (got < n) {
+    const ssize_t read = ::read(fd, data + got, n - got);
+    if (read < 0 && errno == EINTR)
+      continue;
+    if (read < 0)
+      fail(name, std::string("cannot read: ") + std::strerror(errno));
+    if (read == 0)
+      break;
+    got += static_cast<std::size_t>(read);
+  }
+  return got;
 }
 
 }  // namespace detail

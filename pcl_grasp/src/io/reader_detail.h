@@ -132,11 +132,12 @@ maxCollected(const ReadLimits& limits)
  * clamped. */
 std::uint8_t colorChannel(double value, bool is_float);
 
-/** Zero-filled scratch memory for a large table that is accessed at random (the STL welder's).
+/** Zero-filled scratch memory: a large table that is accessed at random (the STL welder's), or a
+ * large file's bytes.
  *
  * From 2 MiB up it is mapped directly and advised onto transparent huge pages: at millions of
  * entries each lookup otherwise misses the TLB too, which on a virtual machine costs more than the
- * cache miss. Smaller blocks come from calloc. Throws std::bad_alloc when out of memory. */
+ * cache miss, and filling it faults once per 2 MiB instead of once per 4 KiB. Smaller blocks come from calloc. Throws std::bad_alloc when out of memory. */
 class ZeroedMemory
 {
 public:
@@ -166,6 +167,10 @@ namespace detail
 {
 /** detectFileFormat on a file's first bytes (head, possibly empty when not readable). */
 FileFormat detectFormat(const std::string& path, std::string_view head);
+
+/** Reads up to n bytes of fd into data, retrying interrupted and short reads; returns how many it
+ * read (fewer only at the end of the file). Throws "<name>: cannot read: <reason>". */
+std::size_t readFully(int fd, char* data, std::size_t n, const std::string& name);
 
 }  // namespace detail
 }  // namespace io
