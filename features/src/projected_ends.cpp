@@ -58,19 +58,26 @@ convexHull(std::vector<Eigen::Vector2d> points)
   return hull;
 }
 
-/** Distance from a point inside a convex polygon to its boundary. */
-double
-distanceToBoundary(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& hull)
+/** Whether a point inside a convex polygon is within tolerance of its boundary: of some edge.
+ * The edges are tried from cursor on (left at the edge found), as consecutive queries go round
+ * the polygon; the answer does not depend on where the search starts. */
+bool
+nearBoundary(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& hull, double tolerance,
+             std::size_t& cursor)
 {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < hull.size(); ++i) {
+  const std::size_t n = hull.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = (cursor + k) % n;
     const Eigen::Vector2d& a = hull[i];
-    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+    const Eigen::Vector2d& b = hull[(i + 1) % n];
     const Eigen::Vector2d ab = b - a;
     const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-    best = std::min(best, (p - (a + t * ab)).norm());
+    if ((p - (a + t * ab)).norm() <= tolerance) {
+      cursor = i;
+      return true;
+    }
   }
-  return best;
+  return false;
 }
 
 ProjectedEnd
@@ -150,8 +157,9 @@ projectSlice(const std::vector<Eigen::Vector3d>& points, double z_end, double th
   // arc (convex) passes whole.
   const auto hull = convexHull(slice);
   const double tolerance = parameters.outline_tolerance * max_distance;
+  std::size_t cursor = 0;
   for (const auto index : chosen)
-    if (index != kNone && distanceToBoundary(slice[index], hull) <= tolerance)
+    if (index != kNone && nearBoundary(slice[index], hull, tolerance, cursor))
       end.outline.push_back(slice[index]);
   if (end.outline.size() < kMinOutlinePoints)
     end.outline = slice;

@@ -398,6 +398,125 @@ TEST(CylinderHandleEstimation, RadialErrorSumIsThePlainLoop)
   }
 }
 
+TEST(CylinderHandleEstimation, BoundedRadialErrorSumDecidesAsTheWholeSum)
+{
+  std::mt19937_64 engine(31);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < 301; ++i) {
+    const double t = angle(engine);
+    points.emplace_back(0.04 * std::cos(t) + noise(engine), 0.04 * std::sin(t) + noise(engine));
+  }
+  using pcl_grasp::cylinder_handle_detail::radialErrorSum;
+  int stopped = 0;
+  for (const double centre_y : {-0.02, 0.0, 0.005}) {
+    const double whole = radialErrorSum(points, centre_y, 0.04);
+    for (const double fraction : {0.0, 0.01, 0.5, 0.999, 1.0, 1.001, 2.0}) {
+      const double bound = fraction * whole;
+      const double bounded = radialErrorSum(points, centre_y, 0.04, bound);
+      if (whole <= bound)
+        EXPECT_EQ(bounded, whole);
+      else
+        EXPECT_GT(bounded, bound);
+      EXPECT_LE(bounded, whole);
+      stopped += bounded < whole;
+    }
+  }
+  EXPECT_GT(stopped, 0);  // the bound did cut sums short
+}
+
+TEST(CylinderHandleEstimation, GoldenSectionWithBoundsFindsWhatItFindsWithout)
+{
+  using pcl_grasp::cylinder_handle_detail::goldenSection;
+  using pcl_grasp::cylinder_handle_detail::radialErrorSum;
+  std::mt19937_64 engine(32);
+  std::normal_distribution<double> noise(0.0, 0.003);
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < 200; ++i) {
+    const double t = 0.03 * i;
+    points.emplace_back(0.04 * std::cos(t) + noise(engine), 0.01 + 0.04 * std::sin(t));
+  }
+  int evaluations = 0, cut_short = 0;
+  const auto bounded = [&](double y, double bound) {
+    ++evaluations;
+    const double value = radialErrorSum(points, y, 0.04, bound);
+    cut_short += value != radialErrorSum(points, y, 0.04);
+    return value;
+  };
+  const auto unbounded = [&](double y, double) { return radialErrorSum(points, y, 0.04); };
+  for (const auto& [a, b] : {std::pair<double, double>{-0.05, 0.05}, {0.0, 0.02}, {0.02, 0.1}})
+    EXPECT_EQ(goldenSection(bounded, a, b), goldenSection(unbounded, a, b));
+  EXPECT_GT(evaluations, 0);
+  EXPECT_GT(cut_short, 0);
+}
+
+TEST(CylinderHandleEstimation, ConvexHullIsTheMonotoneChainOfAllPoints)
+{
+  using pcl_grasp::cylinder_handle_detail::convexHull2D;
+  using pcl_grasp::cylinder_handle_detail::cross;
+  using pcl_grasp::cylinder_handle_detail::hullCandidates;
+  using pcl_grasp::cylinder_handle_detail::monotoneChain;
+  using pcl_grasp::cylinder_handle_detail::sortForHull;
+  std::mt19937_64 engine(33);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const auto ring = [&](std::size_t n, double radius, double scatter, int copies,
+                        const Eigen::Vector2d& offset) {
+    std::vector<Eigen::Vector2d> points;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = 2.0 * M_PI * unit(engine);
+      const double r = radius * (1.0 + scatter * noise(engine));
+      for (int c = 0; c < copies; ++c)  // a top view: columns of points at one xy
+        points.push_back(offset + r * Eigen::Vector2d(std::cos(t), std::sin(t)));
+    }
+    return points;
+  };
+  std::vector<std::vector<Eigen::Vector2d>> inputs = {
+      ring(2000, 0.035, 1e-3, 3, Eigen::Vector2d::Zero()),
+      ring(5000, 0.035, 0.0, 1, Eigen::Vector2d(0.3, -0.2)),
+      ring(3000, 0.04, 0.3, 1, Eigen::Vector2d(1e3, 1e3)),  // a disc, far from the origin
+      ring(1000, 1e4, 1e-6, 2, Eigen::Vector2d::Zero()),
+  };
+  // A box's outline (long straight, nearly collinear runs), a thin sliver (the centre is not
+  // well inside the extremes' polygon) and a grid (exact collinear and repeated values).
+  std::vector<Eigen::Vector2d> box, sliver, grid;
+  for (int i = 0; i < 4000; ++i) {
+    const double s = unit(engine) * 0.1 - 0.05;
+    const Eigen::Vector2d side[4] = {{s, -0.03}, {s, 0.03}, {-0.05, 0.6 * s}, {0.05, 0.6 * s}};
+    box.push_back(side[i % 4] + 1e-9 * Eigen::Vector2d(noise(engine), noise(engine)));
+    sliver.emplace_back(s, 1e-7 * noise(engine));
+  }
+  for (int x = 0; x < 40; ++x)
+    for (int y = 0; y < 40; ++y)
+      grid.emplace_back(0.001 * x, 0.001 * y);
+  inputs.push_back(box);
+  inputs.push_back(sliver);
+  inputs.push_back(grid);
+
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const auto& points = inputs[k];
+    std::vector<Eigen::Vector2d> sorted = points;
+    sortForHull(sorted);
+    const std::vector<Eigen::Vector2d> expected = monotoneChain(sorted);
+    const std::vector<Eigen::Vector2d> hull = convexHull2D(points);
+    ASSERT_EQ(hull.size(), expected.size()) << "input " << k;
+    for (std::size_t i = 0; i < hull.size(); ++i)
+      ASSERT_EQ(hull[i], expected[i]) << "input " << k << " vertex " << i;
+    // The reference itself, brute force: every point on the inner side of every edge.
+    const double size = 2.0 * (sorted.back() - sorted.front()).norm() + 1.0;
+    for (std::size_t e = 0; e < hull.size(); ++e)
+      for (const auto& p : points)
+        ASSERT_GE(cross(hull[e], hull[(e + 1) % hull.size()], p), -1e-12 * size * size)
+            << "input " << k;
+  }
+  // The filter is what makes it fast: it drops most of the points of a ring with some scatter
+  // (a bottle's top view) and of a disc. On a sliver it cannot go by sectors and keeps all.
+  EXPECT_LT(hullCandidates(inputs[0]).size(), inputs[0].size() / 4);
+  EXPECT_LT(hullCandidates(inputs[2]).size(), inputs[2].size() / 10);
+  EXPECT_EQ(hullCandidates(sliver).size(), sliver.size());
+}
+
 namespace
 {
 /** Sutherland-Hodgman as the textbook (and the symmetry search at first) has it: the reference

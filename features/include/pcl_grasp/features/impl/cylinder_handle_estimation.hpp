@@ -12,6 +12,7 @@
 #endif
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -30,72 +31,20 @@ cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d&
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-/** The points left after dropping those well inside the polygon of the extreme points in eight
- * directions (Akl-Toussaint): they cannot be hull vertices, and the margin, far above rounding,
- * keeps every point near the hull's boundary, so the hull is the same. */
-inline std::vector<Eigen::Vector2d>
-hullCandidates(std::vector<Eigen::Vector2d> points)
+/** Sorts points by x, then y: the order Andrew's monotone chain takes. */
+inline void
+sortForHull(std::vector<Eigen::Vector2d>& points)
 {
-  if (points.size() < 64)
-    return points;
-  constexpr int kDirections = 8;
-  const double dx[kDirections] = {1, 1, 0, -1, -1, -1, 0, 1};
-  const double dy[kDirections] = {0, 1, 1, 1, 0, -1, -1, -1};
-  std::size_t extreme[kDirections] = {};
-  double best[kDirections];
-  for (int k = 0; k < kDirections; ++k)
-    best[k] = -std::numeric_limits<double>::infinity();
-  Eigen::Vector2d lo = points.front(), hi = points.front();
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector2d& p = points[i];
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-    for (int k = 0; k < kDirections; ++k) {
-      const double value = dx[k] * p.x() + dy[k] * p.y();
-      if (value > best[k]) {
-        best[k] = value;
-        extreme[k] = i;
-      }
-    }
-  }
-  std::vector<Eigen::Vector2d> polygon;
-  for (int k = 0; k < kDirections; ++k) {
-    const Eigen::Vector2d& p = points[extreme[k]];
-    if (polygon.empty() || p != polygon.back())
-      polygon.push_back(p);
-  }
-  while (polygon.size() > 1 && polygon.back() == polygon.front())
-    polygon.pop_back();
-  if (polygon.size() < 3)
-    return points;
-  const double size = (hi - lo).norm();
-  if (!(size > 0.0) || !std::isfinite(size))
-    return points;
-  const double margin = 1e-9 * size * size;
-  // Kept in place, in their order: a round outline (a bottle, a can) keeps nearly every point.
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector2d p = points[i];
-    bool inside = true;
-    for (std::size_t e = 0, m = polygon.size(); e < m && inside; ++e)
-      inside = cross(polygon[e], polygon[(e + 1) % m], p) > margin;
-    if (!inside)
-      points[kept++] = p;
-  }
-  points.resize(kept);
-  return points;
-}
-
-/** Counter-clockwise convex hull (Andrew's monotone chain), collinear points dropped. PCL's 2D
- * ConvexHull is not used: it picks its projection plane from rand()-chosen points and can loop
- * forever on collinear input. */
-inline std::vector<Eigen::Vector2d>
-convexHull2D(std::vector<Eigen::Vector2d> points)
-{
-  points = hullCandidates(std::move(points));
   std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
+}
+
+/** Counter-clockwise convex hull of points sorted by sortForHull (Andrew's monotone chain),
+ * collinear points dropped, starting at the first point. */
+inline std::vector<Eigen::Vector2d>
+monotoneChain(const std::vector<Eigen::Vector2d>& points)
+{
   if (points.size() < 3)
     return points;
   std::vector<Eigen::Vector2d> hull(2 * points.size());
@@ -112,6 +61,133 @@ convexHull2D(std::vector<Eigen::Vector2d> points)
   }
   hull.resize(k - 1);
   return hull;
+}
+
+/** A number that grows with the angle of (x, y) as atan2 does, in [-2, 2], without atan2. */
+inline double
+pseudoAngle(double x, double y)
+{
+  const double p = y / (std::abs(x) + std::abs(y));
+  return x >= 0.0 ? p : (y >= 0.0 ? 2.0 - p : -2.0 - p);
+}
+
+/** The points left after dropping those well inside a polygon of extreme points (Akl-Toussaint):
+ * they cannot be hull vertices, and the margin, far above rounding, keeps every point near the
+ * hull's boundary, so the hull is the same.
+ *
+ * The polygon is the hull of the farthest point from the bounding box's centre in each of
+ * kSectors equal angles around it. A round outline (a bottle, a can) has nearly all its points
+ * near the boundary; a polygon of a few extremes would drop few of them. Each point is tested
+ * against the polygon's edges facing its sector and the two next to it (its sector is found by a
+ * pseudo-angle, which rounding can put one sector off). */
+inline std::vector<Eigen::Vector2d>
+hullCandidates(std::vector<Eigen::Vector2d> points)
+{
+  if (points.size() < 64)
+    return points;
+  Eigen::Vector2d lo = points.front(), hi = points.front();
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double size = (hi - lo).norm();
+  if (!(size > 0.0) || !std::isfinite(size))
+    return points;
+  const double margin = 1e-9 * size * size;
+  const Eigen::Vector2d centre = 0.5 * (lo + hi);
+  constexpr int kSectors = 128;  // a power of two, below 256 (a sector is a byte)
+  const auto sectorOf = [&](const Eigen::Vector2d& d) {
+    const double t = pseudoAngle(d.x(), d.y());
+    return std::min(kSectors - 1, static_cast<int>((t + 2.0) * (kSectors / 4.0)));
+  };
+
+  std::array<std::size_t, kSectors> farthest;
+  std::array<double, kSectors> farthest_distance;
+  farthest_distance.fill(-1.0);
+  // Each point's sector, or kSectors at the centre (kept: not worth testing).
+  static thread_local std::vector<std::uint8_t> sector_of;
+  sector_of.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d d = points[i] - centre;
+    const double distance = d.squaredNorm();
+    if (!(distance > 0.0)) {
+      sector_of[i] = kSectors;
+      continue;
+    }
+    const int sector = sectorOf(d);
+    sector_of[i] = static_cast<std::uint8_t>(sector);
+    if (distance > farthest_distance[sector]) {
+      farthest_distance[sector] = distance;
+      farthest[sector] = i;
+    }
+  }
+  std::vector<Eigen::Vector2d> extremes;
+  for (int k = 0; k < kSectors; ++k)
+    if (farthest_distance[k] > 0.0)
+      extremes.push_back(points[farthest[k]]);
+  sortForHull(extremes);
+  std::vector<Eigen::Vector2d> polygon = monotoneChain(extremes);
+  const std::size_t m = polygon.size();
+  if (m < 3)
+    return points;
+  // The centre must be well inside, 1e-3 of the size from every edge's line: then a point that
+  // rounding puts in the wrong sector is near a ray through a vertex, where the edges on both
+  // sides of the vertex agree on which side it lies, except within the margin of the vertex.
+  for (std::size_t e = 0; e < m; ++e) {
+    const Eigen::Vector2d& a = polygon[e];
+    const Eigen::Vector2d& b = polygon[(e + 1) % m];
+    if (!(cross(a, b, centre) > 1e-3 * size * (b - a).norm()))
+      return points;
+  }
+
+  // Vertices in increasing angle around the centre; edge e runs from vertex e to e + 1.
+  std::vector<double> angle(m);
+  for (std::size_t e = 0; e < m; ++e)
+    angle[e] = pseudoAngle(polygon[e].x() - centre.x(), polygon[e].y() - centre.y());
+  const auto first = std::min_element(angle.begin(), angle.end()) - angle.begin();
+  std::rotate(polygon.begin(), polygon.begin() + first, polygon.end());
+  std::rotate(angle.begin(), angle.begin() + first, angle.end());
+  // The edge facing each sector's first direction.
+  std::array<std::size_t, kSectors> edge_at;
+  std::size_t next = 0;  // vertices [0, next) are at or before the direction
+  for (int k = 0; k < kSectors; ++k) {
+    const double t = -2.0 + 4.0 * k / kSectors;
+    while (next < m && angle[next] <= t)
+      ++next;
+    edge_at[k] = next == 0 ? m - 1 : next - 1;
+  }
+
+  // Kept in place, in their order.
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d p = points[i];
+    const int sector = sector_of[i];
+    bool inside = sector < kSectors;
+    if (inside) {
+      const std::size_t from = edge_at[(sector + kSectors - 1) & (kSectors - 1)];
+      const std::size_t to = edge_at[(sector + 2) & (kSectors - 1)];
+      for (std::size_t e = from;; e = e + 1 == m ? 0 : e + 1) {
+        inside = cross(polygon[e], polygon[e + 1 == m ? 0 : e + 1], p) > margin;
+        if (!inside || e == to)
+          break;
+      }
+    }
+    if (!inside)
+      points[kept++] = p;
+  }
+  points.resize(kept);
+  return points;
+}
+
+/** Counter-clockwise convex hull (Andrew's monotone chain), collinear points dropped. PCL's 2D
+ * ConvexHull is not used: it picks its projection plane from rand()-chosen points and can loop
+ * forever on collinear input. */
+inline std::vector<Eigen::Vector2d>
+convexHull2D(std::vector<Eigen::Vector2d> points)
+{
+  points = hullCandidates(std::move(points));
+  sortForHull(points);
+  return monotoneChain(points);
 }
 
 inline double
@@ -423,9 +499,14 @@ hypot(double x, double y)
 
 /** The sum over the points of (hypot(x, y - centre_y) - radius)^2, added in point order, with
  * hypot() as above: with SSE2 two points at a time (the same operations on each lane), as the
- * centre fit evaluates it about a hundred times. */
+ * centre fit evaluates it about a hundred times.
+ *
+ * Once a partial sum is over bound the rest is skipped and that partial sum returned: the terms
+ * are never negative, so the whole sum would be over bound too, and a caller that only compares
+ * it with bound decides as it would on the whole sum. */
 inline double
-radialErrorSum(const std::vector<Eigen::Vector2d>& points, double centre_y, double radius)
+radialErrorSum(const std::vector<Eigen::Vector2d>& points, double centre_y, double radius,
+               double bound = std::numeric_limits<double>::infinity())
 {
   const std::size_t n = points.size();
   double sum = 0.0;
@@ -466,39 +547,46 @@ radialErrorSum(const std::vector<Eigen::Vector2d>& points, double centre_y, doub
       lane[1] = std::hypot(points[i + 1].x(), points[i + 1].y() - centre_y) - radius;
     sum += lane[0] * lane[0];
     sum += lane[1] * lane[1];
+    if (sum > bound)
+      return sum;
   }
 #endif
   for (; i < n; ++i) {
     const double e = hypot(points[i].x(), points[i].y() - centre_y) - radius;
     sum += e * e;
+    if (sum > bound)
+      return sum;
   }
   return sum;
 }
 
-/** Minimises f on [a, b] by golden-section search. */
+/** Minimises f on [a, b] by golden-section search. f(x, bound) is f at x, or, once f knows that
+ * its value is over bound, any value over bound: each new value is only compared with the one
+ * kept from before (the bound), and it is dropped when it is the larger. */
 template <typename Function>
 double
 goldenSection(const Function& f, double a, double b, int iterations = 40)
 {
   const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+  constexpr double kNoBound = std::numeric_limits<double>::infinity();
   double c = b - ratio * (b - a);
   double d = a + ratio * (b - a);
-  double fc = f(c);
-  double fd = f(d);
+  double fc = f(c, kNoBound);
+  double fd = f(d, kNoBound);
   for (int i = 0; i < iterations; ++i) {
     if (fc < fd) {
       b = d;
       d = c;
       fd = fc;
       c = b - ratio * (b - a);
-      fc = f(c);
+      fc = f(c, fd);
     }
     else {
       a = c;
       c = d;
       fc = fd;
       d = a + ratio * (b - a);
-      fd = f(d);
+      fd = f(d, fc);
     }
   }
   return 0.5 * (a + b);
@@ -642,8 +730,9 @@ CylinderHandleEstimation<PointInT>::mirrorLineAngle(const std::vector<Eigen::Vec
       best = i;
     }
   }
-  double best_angle =
-      cylinder_handle_detail::goldenSection(asymmetry_at, (best - 1) * step, (best + 1) * step, 30);
+  double best_angle = cylinder_handle_detail::goldenSection(
+      [&](double angle, double) { return asymmetry_at(angle); }, (best - 1) * step,
+      (best + 1) * step, 30);
   asymmetry = asymmetry_at(best_angle);
   if (!(asymmetry <= values[best])) {
     best_angle = best * step;
@@ -658,8 +747,9 @@ double
 CylinderHandleEstimation<PointInT>::fitCentreY(const std::vector<Eigen::Vector2d>& points,
                                                double radius, double y_min, double y_max)
 {
-  const auto rms = [&](double centre_y) {
-    return cylinder_handle_detail::radialErrorSum(points, centre_y, radius);
+  // Each sum is only compared with a bound: it may stop once it is over it.
+  const auto rms = [&](double centre_y, double bound) {
+    return cylinder_handle_detail::radialErrorSum(points, centre_y, radius, bound);
   };
   // A scan first: with the handle's points the error need not be unimodal over the whole range.
   constexpr int kScanSteps = 64;
@@ -667,7 +757,7 @@ CylinderHandleEstimation<PointInT>::fitCentreY(const std::vector<Eigen::Vector2d
   int best = 0;
   double best_value = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= kScanSteps; ++i) {
-    const double value = rms(y_min + i * step);
+    const double value = rms(y_min + i * step, best_value);
     if (value < best_value) {
       best_value = value;
       best = i;
@@ -675,7 +765,7 @@ CylinderHandleEstimation<PointInT>::fitCentreY(const std::vector<Eigen::Vector2d
   }
   const double centre = y_min + best * step;
   const double refined = cylinder_handle_detail::goldenSection(rms, centre - step, centre + step);
-  return rms(refined) <= best_value ? refined : centre;
+  return rms(refined, best_value) <= best_value ? refined : centre;
 }
 
 template <typename PointInT>
