@@ -89,7 +89,8 @@ projectSlice(const std::vector<Eigen::Vector3d>& points, double z_end, double th
   ProjectedEnd end;
   end.z_low = lower ? z_end : z_end - thickness;
   end.z_high = lower ? z_end + thickness : z_end;
-  std::vector<Eigen::Vector2d> slice;
+  static thread_local std::vector<Eigen::Vector2d> slice;
+  slice.clear();
   // Compared as distances from the end, exactly as the thickness was computed, so that the
   // min_slice_points-th point is never lost to rounding.
   for (const auto& p : points)
@@ -104,7 +105,8 @@ projectSlice(const std::vector<Eigen::Vector3d>& points, double z_end, double th
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
   double max_distance = 0.0;
   // Each point's distance from the centroid, computed once for the loops below.
-  std::vector<double> distances(slice.size());
+  static thread_local std::vector<double> distances;
+  distances.resize(slice.size());
   for (std::size_t i = 0; i < slice.size(); ++i) {
     const Eigen::Vector2d d = slice[i] - centroid;
     covariance += d * d.transpose();
@@ -208,7 +210,10 @@ extractProjectedEnds(const std::vector<Eigen::Vector3d>& points,
                      std::to_string(points.size()));
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = -lo;
-  std::vector<double> z;
+  // Kept between calls, as the estimators keep theirs: allocating these afresh each time faulted
+  // their pages in afresh.
+  static thread_local std::vector<double> z, scratch;
+  z.clear();
   z.reserve(points.size());
   for (const auto& p : points) {
     lo = lo.cwiseMin(p);
@@ -219,7 +224,6 @@ extractProjectedEnds(const std::vector<Eigen::Vector3d>& points,
   if (!(object_size > 0.0))
     throw InputError(class_name + ": all points are identical");
   // Only the k-th lowest and highest z are needed: two selections, not a sort.
-  std::vector<double> scratch;
   scratch.reserve(z.size());
   const double z_low_k = order_statistics::orderPair(z, k - 1, scratch).first;
   const double z_high_k = order_statistics::orderPair(z, z.size() - k, scratch).first;

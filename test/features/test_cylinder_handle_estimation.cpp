@@ -455,7 +455,10 @@ TEST(CylinderHandleEstimation, ConvexHullIsTheMonotoneChainOfAllPoints)
 {
   using pcl_grasp::cylinder_handle_detail::convexHull2D;
   using pcl_grasp::cylinder_handle_detail::cross;
-  using pcl_grasp::cylinder_handle_detail::hullCandidates;
+  const auto hullCandidates = [](std::vector<Eigen::Vector2d> points) {
+    pcl_grasp::cylinder_handle_detail::keepHullCandidates(points);
+    return points;
+  };
   using pcl_grasp::cylinder_handle_detail::monotoneChain;
   using pcl_grasp::cylinder_handle_detail::sortForHull;
   std::mt19937_64 engine(33);

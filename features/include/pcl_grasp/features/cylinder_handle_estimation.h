@@ -146,9 +146,10 @@ private:
   /** Best mirror-line direction angle (from +X) of the polygon, in [0, pi). */
   double mirrorLineAngle(const std::vector<Eigen::Vector2d>& polygon,
                          const Eigen::Vector2d& centroid, double& asymmetry);
-  /** Centre offset along Y minimising the RMS radial error of the points for a fixed radius. */
-  static double
-  fitCentreY(const std::vector<Eigen::Vector2d>& points, double radius, double y_min, double y_max);
+  /** Centre offset along Y minimising the RMS radial error of the points for a fixed radius.
+   * guess (where the centre likely is) only speeds the search up: the answer is the same. */
+  static double fitCentreY(const std::vector<Eigen::Vector2d>& points, double radius,
+                           double y_min, double y_max, double guess);
   /** computeFromPoints() without the per-thread reuse of the last result. */
   void fit(const std::vector<Eigen::Vector3d>& points, const pcl::Indices& point_indices);
 

@@ -46,6 +46,8 @@ protected:
 private:
   std::string name_;
   FilterPtr filter_;
+  /** The finite points' indices, kept for the next call unless the filter still holds them. */
+  pcl::IndicesPtr finite_;
 };
 
 }  // namespace pcl_grasp

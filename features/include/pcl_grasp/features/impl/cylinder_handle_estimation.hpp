@@ -47,7 +47,10 @@ monotoneChain(const std::vector<Eigen::Vector2d>& points)
 {
   if (points.size() < 3)
     return points;
-  std::vector<Eigen::Vector2d> hull(2 * points.size());
+  // The chain is built in a buffer kept between calls; only the hull is returned.
+  static thread_local std::vector<Eigen::Vector2d> hull;
+  if (hull.size() < 2 * points.size())
+    hull.resize(2 * points.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0)
@@ -59,8 +62,7 @@ monotoneChain(const std::vector<Eigen::Vector2d>& points)
       --k;
     hull[k++] = points[i];
   }
-  hull.resize(k - 1);
-  return hull;
+  return std::vector<Eigen::Vector2d>(hull.begin(), hull.begin() + (k - 1));
 }
 
 /** A number that grows with the angle of (x, y) as atan2 does, in [-2, 2], without atan2. */
@@ -71,7 +73,8 @@ pseudoAngle(double x, double y)
   return x >= 0.0 ? p : (y >= 0.0 ? 2.0 - p : -2.0 - p);
 }
 
-/** The points left after dropping those well inside a polygon of extreme points (Akl-Toussaint):
+/** Drops the points well inside a polygon of extreme points (Akl-Toussaint), keeping the order of
+ * the others:
  * they cannot be hull vertices, and the margin, far above rounding, keeps every point near the
  * hull's boundary, so the hull is the same.
  *
@@ -80,11 +83,11 @@ pseudoAngle(double x, double y)
  * near the boundary; a polygon of a few extremes would drop few of them. Each point is tested
  * against the polygon's edges facing its sector and the two next to it (its sector is found by a
  * pseudo-angle, which rounding can put one sector off). */
-inline std::vector<Eigen::Vector2d>
-hullCandidates(std::vector<Eigen::Vector2d> points)
+inline void
+keepHullCandidates(std::vector<Eigen::Vector2d>& points)
 {
   if (points.size() < 64)
-    return points;
+    return;
   Eigen::Vector2d lo = points.front(), hi = points.front();
   for (const auto& p : points) {
     lo = lo.cwiseMin(p);
@@ -92,7 +95,7 @@ hullCandidates(std::vector<Eigen::Vector2d> points)
   }
   const double size = (hi - lo).norm();
   if (!(size > 0.0) || !std::isfinite(size))
-    return points;
+    return;
   const double margin = 1e-9 * size * size;
   const Eigen::Vector2d centre = 0.5 * (lo + hi);
   constexpr int kSectors = 128;  // a power of two, below 256 (a sector is a byte)
@@ -129,7 +132,7 @@ hullCandidates(std::vector<Eigen::Vector2d> points)
   std::vector<Eigen::Vector2d> polygon = monotoneChain(extremes);
   const std::size_t m = polygon.size();
   if (m < 3)
-    return points;
+    return;
   // The centre must be well inside, 1e-3 of the size from every edge's line: then a point that
   // rounding puts in the wrong sector is near a ray through a vertex, where the edges on both
   // sides of the vertex agree on which side it lies, except within the margin of the vertex.
@@ -137,7 +140,7 @@ hullCandidates(std::vector<Eigen::Vector2d> points)
     const Eigen::Vector2d& a = polygon[e];
     const Eigen::Vector2d& b = polygon[(e + 1) % m];
     if (!(cross(a, b, centre) > 1e-3 * size * (b - a).norm()))
-      return points;
+      return;
   }
 
   // Vertices in increasing angle around the centre; edge e runs from vertex e to e + 1.
@@ -176,7 +179,6 @@ hullCandidates(std::vector<Eigen::Vector2d> points)
       points[kept++] = p;
   }
   points.resize(kept);
-  return points;
 }
 
 /** Counter-clockwise convex hull (Andrew's monotone chain), collinear points dropped. PCL's 2D
@@ -185,7 +187,7 @@ hullCandidates(std::vector<Eigen::Vector2d> points)
 inline std::vector<Eigen::Vector2d>
 convexHull2D(std::vector<Eigen::Vector2d> points)
 {
-  points = hullCandidates(std::move(points));
+  keepHullCandidates(points);
   sortForHull(points);
   return monotoneChain(points);
 }
@@ -658,11 +660,14 @@ template <typename PointInT>
 std::vector<Eigen::Vector2d>
 CylinderHandleEstimation<PointInT>::topViewPolygon(const std::vector<Eigen::Vector3d>& vertices) const
 {
-  std::vector<Eigen::Vector2d> projected;
-  projected.reserve(vertices.size());
+  // Kept between calls: allocating it afresh each time faulted its pages in afresh.
+  static thread_local std::vector<Eigen::Vector2d> projected;
+  projected.clear();
   for (const auto& v : vertices)
     projected.push_back(v.head<2>());
-  std::vector<Eigen::Vector2d> polygon = cylinder_handle_detail::convexHull2D(std::move(projected));
+  cylinder_handle_detail::keepHullCandidates(projected);
+  cylinder_handle_detail::sortForHull(projected);
+  std::vector<Eigen::Vector2d> polygon = cylinder_handle_detail::monotoneChain(projected);
   double extent = 0.0;
   for (const auto& p : polygon)
     extent = std::max(extent, (p - polygon.front()).norm());
@@ -745,7 +750,8 @@ CylinderHandleEstimation<PointInT>::mirrorLineAngle(const std::vector<Eigen::Vec
 template <typename PointInT>
 double
 CylinderHandleEstimation<PointInT>::fitCentreY(const std::vector<Eigen::Vector2d>& points,
-                                               double radius, double y_min, double y_max)
+                                               double radius, double y_min, double y_max,
+                                               double guess)
 {
   // Each sum is only compared with a bound: it may stop once it is over it.
   const auto rms = [&](double centre_y, double bound) {
@@ -754,15 +760,23 @@ CylinderHandleEstimation<PointInT>::fitCentreY(const std::vector<Eigen::Vector2d
   // A scan first: with the handle's points the error need not be unimodal over the whole range.
   constexpr int kScanSteps = 64;
   const double step = (y_max - y_min) / kScanSteps;
+  // The first of the smallest values, as a scan in order finds it; the step nearest the guess is
+  // taken first, so that its value bounds the sums of the others from the start.
   int best = 0;
   double best_value = std::numeric_limits<double>::infinity();
-  for (int i = 0; i <= kScanSteps; ++i) {
+  const auto consider = [&](int i) {
     const double value = rms(y_min + i * step, best_value);
-    if (value < best_value) {
+    if (value < best_value || (value == best_value && i < best)) {
       best_value = value;
       best = i;
     }
-  }
+  };
+  const double nearest = std::round((guess - y_min) / step);
+  const int first = nearest >= 0.0 && nearest <= kScanSteps ? static_cast<int>(nearest) : 0;
+  consider(first);
+  for (int i = 0; i <= kScanSteps; ++i)
+    if (i != first)
+      consider(i);
   const double centre = y_min + best * step;
   const double refined = cylinder_handle_detail::goldenSection(rms, centre - step, centre + step);
   return rms(refined, best_value) <= best_value ? refined : centre;
@@ -890,7 +904,8 @@ CylinderHandleEstimation<PointInT>::fit(const std::vector<Eigen::Vector3d>& poin
     p.x() -= axis_x;
   const double shell = parameters_.shell_width_fraction * radius;
 
-  double centre_y = fitCentreY(rotated, radius, y_min, y_max);
+  // The centroid is the origin: a round body's centre is near it.
+  double centre_y = fitCentreY(rotated, radius, y_min, y_max, 0.0);
   std::vector<Eigen::Vector2d> inliers;
   for (int iteration = 0; iteration < parameters_.refit_iterations; ++iteration) {
     inliers.clear();
@@ -899,7 +914,7 @@ CylinderHandleEstimation<PointInT>::fit(const std::vector<Eigen::Vector3d>& poin
         inliers.push_back(p);
     if (inliers.size() < 3)
       break;
-    const double refit = fitCentreY(inliers, radius, y_min, y_max);
+    const double refit = fitCentreY(inliers, radius, y_min, y_max, centre_y);
     if (refit == centre_y)
       break;
     centre_y = refit;

@@ -15,10 +15,44 @@ namespace order_statistics
 {
 namespace detail
 {
+/** The count smallest of v[0, size) (count <= size, at most kFewest) into fewest, in increasing
+ * order, or the count largest in decreasing order (largest = true): one pass, inserting the few
+ * values that beat the last one kept. */
+constexpr std::size_t kFewest = 16;
+template <bool largest>
+inline void
+fewestOf(const double* v, std::size_t size, std::size_t count, double* fewest)
+{
+  const auto before = [](double a, double b) { return largest ? a > b : a < b; };
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < size; ++i) {
+    const double value = v[i];
+    if (kept == count && !before(value, fewest[count - 1]))
+      continue;
+    std::size_t j = kept < count ? kept++ : count - 1;
+    for (; j > 0 && before(value, fewest[j - 1]); --j)
+      fewest[j] = fewest[j - 1];
+    fewest[j] = value;
+  }
+}
+
 /** The rank-th and next smallest of v[0, size), reordering them. */
 inline std::pair<double, double>
 pairOf(double* v, std::size_t size, std::size_t rank)
 {
+  // A pair within kFewest of either end (the usual case in the tails of a pattern search) comes
+  // from one pass keeping those few: several times faster than a selection at these sizes.
+  double fewest[kFewest];
+  if (rank + 2 <= kFewest) {
+    const std::size_t count = std::min(size, rank + 2);
+    fewestOf<false>(v, size, count, fewest);
+    return {fewest[rank], rank + 1 < size ? fewest[rank + 1] : fewest[rank]};
+  }
+  if (size - rank <= kFewest) {
+    const std::size_t t = size - rank;  // the rank-th smallest is the t-th largest
+    fewestOf<true>(v, size, t, fewest);
+    return {fewest[t - 1], t >= 2 ? fewest[t - 2] : fewest[t - 1]};
+  }
   std::nth_element(v, v + rank, v + size);
   const double below = v[rank];
   const double above = rank + 1 < size ? *std::min_element(v + rank + 1, v + size) : below;

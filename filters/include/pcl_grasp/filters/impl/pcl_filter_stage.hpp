@@ -32,7 +32,11 @@ PclFilterStage<PointT>::apply(const typename PointCloud::ConstPtr& input, PointC
 {
   if (!input)
     throw InputError(name_ + ": no input cloud");
-  auto finite = std::make_shared<pcl::Indices>();
+  // Reused: allocating it afresh at every call faulted its pages in afresh too.
+  if (!finite_ || finite_.use_count() != 1)
+    finite_ = std::make_shared<pcl::Indices>();
+  const pcl::IndicesPtr& finite = finite_;
+  finite->clear();
   finite->reserve(input->size());
   for (std::size_t i = 0; i < input->size(); ++i)
     if (pcl::isXYZFinite((*input)[i]))
