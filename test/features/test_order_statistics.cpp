@@ -48,6 +48,24 @@ TEST(OrderStatistics, OrderPairIsTheSortedPairAtEveryRankAndSize)
   }
 }
 
+TEST(OrderStatistics, OrderPairNearEitherEndOfASmallSetIsTheSortedPair)
+{
+  // Ranks within 16 of either end take the one-pass path, the others a selection: every rank of
+  // these sizes, on random, increasing and decreasing values (the one pass's worst orders).
+  std::mt19937_64 engine(4);
+  std::vector<double> scratch;
+  for (const std::size_t n : {1u, 2u, 3u, 15u, 16u, 17u, 18u, 40u, 71u}) {
+    auto random = randomValues(n, engine);
+    auto increasing = random, decreasing = random;
+    std::sort(increasing.begin(), increasing.end());
+    std::sort(decreasing.rbegin(), decreasing.rend());
+    for (const auto* values : {&random, &increasing, &decreasing})
+      for (std::size_t k = 0; k < n; ++k)
+        ASSERT_EQ(orderPair(*values, k, scratch), sortedPair(*values, k))
+            << n << " values, k " << k;
+  }
+}
+
 TEST(OrderStatistics, OrderPairNearIsExactWhateverTheGuess)
 {
   std::mt19937_64 engine(4);
