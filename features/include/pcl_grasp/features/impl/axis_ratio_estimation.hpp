@@ -77,6 +77,29 @@ AxisRatioEstimation<PointInT>::robustExtent(const std::vector<Eigen::Vector3d>& 
   return robustExtent(scratch);
 }
 
+namespace axis_ratio_detail
+{
+/** reach[i] = |a_i| turn_a + |b_i| turn_b and shifted[i] = a_i + reach[i] for n points; returns the
+ * largest |a_i| + |b_i|. Not inlined, so that the running maximum stays in a register: inlined
+ * into the search, GCC 12 kept it in memory, a store and a load on every point's path. */
+__attribute__((noinline)) inline double
+reachOf(const double* a, const double* b, std::size_t n, double turn_a, double turn_b,
+        double* reach, double* shifted)
+{
+  double scale = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double abs_a = std::abs(a[i]), abs_b = std::abs(b[i]);
+    const double r = abs_a * turn_a + abs_b * turn_b;
+    reach[i] = r;
+    shifted[i] = a[i] + r;
+    const double size = abs_a + abs_b;
+    if (size > scale)
+      scale = size;
+  }
+  return scale;
+}
+}  // namespace axis_ratio_detail
+
 template <typename PointInT>
 void
 AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& points,
@@ -117,12 +140,9 @@ AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& po
   const double turn_a = 1.0 - std::cos(kReach), turn_b = std::sin(kReach);
   const auto tailsOf = [&](const std::vector<double>& a, const std::vector<double>& b,
                            Tails& tails) {
-    double scale = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      reach[i] = std::abs(a[i]) * turn_a + std::abs(b[i]) * turn_b;
-      scale = std::max(scale, std::abs(a[i]) + std::abs(b[i]));
-      shifted[i] = a[i] + reach[i];
-    }
+    const double scale =
+        axis_ratio_detail::reachOf(a.data(), b.data(), n, turn_a, turn_b, reach.data(),
+                                   shifted.data());
     const double slack = 1e-9 * scale;
     const double low_limit =
         order_statistics::orderPair(shifted, rank_low + 1, tail_scratch_).first + slack;
