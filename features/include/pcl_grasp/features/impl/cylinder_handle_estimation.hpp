@@ -907,13 +907,26 @@ CylinderHandleEstimation<PointInT>::fit(const std::vector<Eigen::Vector3d>& poin
   // The centroid is the origin: a round body's centre is near it.
   double centre_y = fitCentreY(rotated, radius, y_min, y_max, 0.0);
   std::vector<Eigen::Vector2d> inliers;
+  // Which of the rotated points centre_y was fitted to (all, at first): a refit to the same
+  // points would give the same centre, which ends the refits, so it is not run.
+  std::vector<std::size_t> fitted, selected;
+  bool fitted_all = true;
   for (int iteration = 0; iteration < parameters_.refit_iterations; ++iteration) {
     inliers.clear();
-    for (const auto& p : rotated)
-      if (std::abs(cylinder_handle_detail::hypot(p.x(), p.y() - centre_y) - radius) <= shell)
+    selected.clear();
+    for (std::size_t i = 0; i < rotated.size(); ++i) {
+      const Eigen::Vector2d& p = rotated[i];
+      if (std::abs(cylinder_handle_detail::hypot(p.x(), p.y() - centre_y) - radius) <= shell) {
         inliers.push_back(p);
+        selected.push_back(i);
+      }
+    }
     if (inliers.size() < 3)
       break;
+    if (fitted_all ? inliers.size() == rotated.size() : selected == fitted)
+      break;
+    fitted_all = false;
+    fitted.swap(selected);
     const double refit = fitCentreY(inliers, radius, y_min, y_max, centre_y);
     if (refit == centre_y)
       break;
