@@ -67,7 +67,7 @@ BottleGrasp::estimate(const GraspRequest& request)
 {
   using namespace grasp_detail;
   const std::string estimator = name();
-  const std::vector<Eigen::Vector3f> points = finitePoints(request, estimator, kMinPoints);
+  const std::vector<Eigen::Vector3f>& points = finitePoints(request, estimator, kMinPoints);
   const Eigen::Vector3f centroid = mean(points);
   const auto [z_min, z_max] = extentAlong(points, Eigen::Vector3f::UnitZ());
   const float height = z_max - z_min;

@@ -25,13 +25,15 @@ namespace pcl_grasp
 namespace grasp_detail
 {
 /** The finite points of the request's cloud; InputError naming the estimator if there is no cloud
- * or fewer than min_points finite points. */
-inline std::vector<Eigen::Vector3f>
+ * or fewer than min_points finite points. The points are the calling thread's buffer, kept for
+ * the next call (allocating it afresh each time faulted its pages in afresh): valid until then. */
+inline const std::vector<Eigen::Vector3f>&
 finitePoints(const GraspRequest& request, const std::string& estimator, std::size_t min_points)
 {
   if (!request.cloud)
     throw InputError(estimator + ": no input cloud");
-  std::vector<Eigen::Vector3f> points;
+  static thread_local std::vector<Eigen::Vector3f> points;
+  points.clear();
   points.reserve(request.cloud->size());
   for (const auto& p : *request.cloud)
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))

@@ -28,7 +28,7 @@ PlateRimGrasp::estimate(const GraspRequest& request)
   using namespace grasp_detail;
   const std::string estimator = name();
   bucket_maxima_.clear();
-  const std::vector<Eigen::Vector3f> points = finitePoints(request, estimator, kMinPoints);
+  const std::vector<Eigen::Vector3f>& points = finitePoints(request, estimator, kMinPoints);
   const auto [z_min, z_max] = extentAlong(points, Eigen::Vector3f::UnitZ());
   const auto [x_min, x_max] = extentAlong(points, Eigen::Vector3f::UnitX());
   const auto [y_min, y_max] = extentAlong(points, Eigen::Vector3f::UnitY());
