@@ -1,4 +1,5 @@
 #include <pcl_grasp/errors.h>
+#include <pcl_grasp/features/impl/convex_hull_2d.hpp>
 #include <pcl_grasp/features/impl/order_statistics.hpp>
 #include <pcl_grasp/features/projected_ends.h>
 
@@ -27,35 +28,6 @@ fartherThan(double d_a, const Eigen::Vector2d& a, double d_b, const Eigen::Vecto
   if (d_a != d_b)
     return d_a > d_b;
   return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
-}
-
-double
-cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-{
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-/** Convex hull (Andrew's monotone chain), counter-clockwise, no repeated first vertex. */
-std::vector<Eigen::Vector2d>
-convexHull(std::vector<Eigen::Vector2d> points)
-{
-  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
-  });
-  std::vector<Eigen::Vector2d> hull(2 * points.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0)
-      --k;
-    hull[k++] = points[i];
-  }
-  for (std::size_t i = points.size() - 1, lower = k + 1; i > 0; --i) {
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i - 1]) <= 0.0)
-      --k;
-    hull[k++] = points[i - 1];
-  }
-  hull.resize(k > 1 ? k - 1 : k);
-  return hull;
 }
 
 /** Whether a point inside a convex polygon is within tolerance of its boundary: of some edge.
@@ -157,7 +129,7 @@ projectSlice(const std::vector<Eigen::Vector3d>& points, double z_end, double th
   // A sector that holds no point of the outline (a sparse wall) would otherwise offer an inner
   // point of the cap; only points on the convex hull's boundary are kept, which a partial view's
   // arc (convex) passes whole.
-  const auto hull = convexHull(slice);
+  const auto hull = convex_hull_2d::convexHull2D(slice);
   const double tolerance = parameters.outline_tolerance * max_distance;
   std::size_t cursor = 0;
   for (const auto index : chosen)
