@@ -36,11 +36,20 @@ AxisRatioEstimation<PointInT>::candidateAxes(const std::vector<Eigen::Vector3d>&
 {
   if (!parameters_.use_principal_axes)
     return Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  // The six distinct sums only: d_i d_j and d_j d_i are the same product, so the mirrored
+  // entries are those d * d^T would have added.
+  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;
   for (const auto& p : points) {
     const Eigen::Vector3d d = p - centroid_;
-    covariance += d * d.transpose();
+    xx += d.x() * d.x();
+    xy += d.x() * d.y();
+    xz += d.x() * d.z();
+    yy += d.y() * d.y();
+    yz += d.y() * d.z();
+    zz += d.z() * d.z();
   }
+  Eigen::Matrix3d covariance;
+  covariance << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   covariance /= static_cast<double>(points.size());
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
   return solver.eigenvectors();
