@@ -152,23 +152,37 @@ keepHullCandidates(std::vector<Eigen::Vector2d>& points)
     edge_at[k] = next == 0 ? m - 1 : next - 1;
   }
 
-  // Kept in place, in their order.
+  // Edge e as a line: cross(polygon[e], polygon[e + 1], p) = nx d.x + ny d.y - offset with
+  // d = p - centre, up to a rounding far below the margin.
+  std::array<double, kSectors> nx, ny, offset;
+  for (std::size_t e = 0; e < m; ++e) {
+    const Eigen::Vector2d a = polygon[e] - centre;
+    const Eigen::Vector2d b = polygon[e + 1 == m ? 0 : e + 1] - centre;
+    nx[e] = a.y() - b.y();
+    ny[e] = b.x() - a.x();
+    offset[e] = nx[e] * a.x() + ny[e] * a.y() + margin;
+  }
+
+  // Kept in place, in their order (written always, counted when kept: no branch to mispredict).
+  Eigen::Vector2d* data = points.data();
+  const std::size_t n = points.size();
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector2d p = points[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d p = data[i];
     const int sector = sector_of[i];
     bool inside = sector < kSectors;
     if (inside) {
+      const Eigen::Vector2d d = p - centre;
       const std::size_t from = edge_at[(sector + kSectors - 1) & (kSectors - 1)];
       const std::size_t to = edge_at[(sector + 2) & (kSectors - 1)];
       for (std::size_t e = from;; e = e + 1 == m ? 0 : e + 1) {
-        inside = cross(polygon[e], polygon[e + 1 == m ? 0 : e + 1], p) > margin;
+        inside = nx[e] * d.x() + ny[e] * d.y() > offset[e];
         if (!inside || e == to)
           break;
       }
     }
-    if (!inside)
-      points[kept++] = p;
+    data[kept] = p;
+    kept += !inside;
   }
   points.resize(kept);
 }
