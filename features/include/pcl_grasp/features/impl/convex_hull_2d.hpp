@@ -65,10 +65,9 @@ pseudoAngle(double x, double y)
   return x >= 0.0 ? p : (y >= 0.0 ? 2.0 - p : -2.0 - p);
 }
 
-/** Drops the points well inside a polygon of extreme points (Akl-Toussaint), keeping the order of
- * the others:
- * they cannot be hull vertices, and the margin, far above rounding, keeps every point near the
- * hull's boundary, so the hull is the same.
+/** Drops the points well inside a polygon of extreme points (Akl-Toussaint) and keeps the others
+ * in their order: the dropped ones cannot be hull vertices, and the margin, far above rounding,
+ * keeps every point near the hull's boundary, so the hull is the same.
  *
  * The polygon is the hull of the farthest point from the bounding box's centre in each of
  * kSectors equal angles around it. A round outline (a bottle, a can) has nearly all its points
