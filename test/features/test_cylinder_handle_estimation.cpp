@@ -453,14 +453,14 @@ TEST(CylinderHandleEstimation, GoldenSectionWithBoundsFindsWhatItFindsWithout)
 
 TEST(CylinderHandleEstimation, ConvexHullIsTheMonotoneChainOfAllPoints)
 {
-  using pcl_grasp::cylinder_handle_detail::convexHull2D;
+  using pcl_grasp::convex_hull_2d::convexHull2D;
   using pcl_grasp::cylinder_handle_detail::cross;
   const auto hullCandidates = [](std::vector<Eigen::Vector2d> points) {
-    pcl_grasp::cylinder_handle_detail::keepHullCandidates(points);
+    pcl_grasp::convex_hull_2d::keepHullCandidates(points);
     return points;
   };
-  using pcl_grasp::cylinder_handle_detail::monotoneChain;
-  using pcl_grasp::cylinder_handle_detail::sortForHull;
+  using pcl_grasp::convex_hull_2d::monotoneChain;
+  using pcl_grasp::convex_hull_2d::sortForHull;
   std::mt19937_64 engine(33);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> noise(0.0, 1.0);
@@ -551,7 +551,7 @@ plainSutherlandHodgman(const std::vector<Eigen::Vector2d>& subject,
 
 TEST(CylinderHandleEstimation, IntersectConvexIsPlainSutherlandHodgman)
 {
-  using pcl_grasp::cylinder_handle_detail::convexHull2D;
+  using pcl_grasp::convex_hull_2d::convexHull2D;
   const auto plain = plainSutherlandHodgman;
   std::mt19937_64 engine(13);
   std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
@@ -587,7 +587,7 @@ TEST(CylinderHandleEstimation, IntersectConvexMatchesPlainSutherlandHodgmanOnLar
       const double t = 2.0 * M_PI * (i + 0.3 * jitter(engine) * 1e4) / n;
       outline.emplace_back(0.04 * std::cos(t) + jitter(engine), 0.03 * std::sin(t));
     }
-    outline = pcl_grasp::cylinder_handle_detail::convexHull2D(outline);
+    outline = pcl_grasp::convex_hull_2d::convexHull2D(outline);
     for (const double angle : {0.0, 0.3, 1.1, M_PI / 2}) {
       const Eigen::Vector2d u(std::cos(angle), std::sin(angle));
       std::vector<Eigen::Vector2d> mirrored(outline.size());
@@ -613,8 +613,8 @@ TEST(CylinderHandleEstimation, IntersectConvexMatchesPlainSutherlandHodgmanOnLar
       const double t2 = 2.0 * M_PI * unit(engine), r2 = std::sqrt(unit(engine));
       b.emplace_back(0.04 * r2 * std::cos(t2), 0.035 * r2 * std::sin(t2));
     }
-    a = pcl_grasp::cylinder_handle_detail::convexHull2D(a);
-    b = pcl_grasp::cylinder_handle_detail::convexHull2D(b);
+    a = pcl_grasp::convex_hull_2d::convexHull2D(a);
+    b = pcl_grasp::convex_hull_2d::convexHull2D(b);
     const double turn = 2.0 * M_PI * unit(engine);
     const Eigen::Vector2d shift((trial % 5) * 0.02 * unit(engine), 0.01 * unit(engine));
     for (auto& p : b)

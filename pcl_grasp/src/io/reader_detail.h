@@ -137,7 +137,8 @@ std::uint8_t colorChannel(double value, bool is_float);
  *
  * From 2 MiB up it is mapped directly and advised onto transparent huge pages: at millions of
  * entries each lookup otherwise misses the TLB too, which on a virtual machine costs more than the
- * cache miss, and filling it faults once per 2 MiB instead of once per 4 KiB. Smaller blocks come from calloc. Throws std::bad_alloc when out of memory. */
+ * cache miss, and filling it faults once per 2 MiB instead of once per 4 KiB. Smaller blocks
+ * come from calloc. Throws std::bad_alloc when out of memory. */
 class ZeroedMemory
 {
 public:

@@ -186,15 +186,22 @@ keepHullCandidates(std::vector<Eigen::Vector2d>& points)
   points.resize(kept);
 }
 
-/** Counter-clockwise convex hull (Andrew's monotone chain), collinear points dropped. PCL's 2D
- * ConvexHull is not used: it picks its projection plane from rand()-chosen points and can loop
- * forever on collinear input. */
+/** Counter-clockwise convex hull (Andrew's monotone chain), collinear points dropped; points is
+ * left filtered and sorted. PCL's 2D ConvexHull is not used: it picks its projection plane from
+ * rand()-chosen points and can loop forever on collinear input. */
 inline std::vector<Eigen::Vector2d>
-convexHull2D(std::vector<Eigen::Vector2d> points)
+convexHullOf(std::vector<Eigen::Vector2d>& points)
 {
   keepHullCandidates(points);
   sortForHull(points);
   return monotoneChain(points);
+}
+
+/** convexHullOf on a copy of the points. */
+inline std::vector<Eigen::Vector2d>
+convexHull2D(std::vector<Eigen::Vector2d> points)
+{
+  return convexHullOf(points);
 }
 
 }  // namespace convex_hull_2d

@@ -26,11 +26,7 @@ namespace pcl_grasp
 {
 namespace cylinder_handle_detail
 {
-using convex_hull_2d::convexHull2D;
 using convex_hull_2d::cross;
-using convex_hull_2d::keepHullCandidates;
-using convex_hull_2d::monotoneChain;
-using convex_hull_2d::sortForHull;
 
 inline double
 signedArea(const std::vector<Eigen::Vector2d>& polygon)
@@ -505,9 +501,7 @@ CylinderHandleEstimation<PointInT>::topViewPolygon(const std::vector<Eigen::Vect
   projected.clear();
   for (const auto& v : vertices)
     projected.push_back(v.head<2>());
-  cylinder_handle_detail::keepHullCandidates(projected);
-  cylinder_handle_detail::sortForHull(projected);
-  std::vector<Eigen::Vector2d> polygon = cylinder_handle_detail::monotoneChain(projected);
+  std::vector<Eigen::Vector2d> polygon = convex_hull_2d::convexHullOf(projected);
   double extent = 0.0;
   for (const auto& p : polygon)
     extent = std::max(extent, (p - polygon.front()).norm());
