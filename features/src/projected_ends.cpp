@@ -2,6 +2,7 @@
 #include <pcl_grasp/features/impl/convex_hull_2d.hpp>
 #include <pcl_grasp/features/impl/order_statistics.hpp>
 #include <pcl_grasp/features/projected_ends.h>
+#include <pcl_grasp/thread_buffer.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -61,7 +62,7 @@ projectSlice(const std::vector<Eigen::Vector3d>& points, double z_end, double th
   ProjectedEnd end;
   end.z_low = lower ? z_end : z_end - thickness;
   end.z_high = lower ? z_end + thickness : z_end;
-  static thread_local std::vector<Eigen::Vector2d> slice;
+  auto& slice = threadBuffer<std::vector<Eigen::Vector2d>, struct ProjectedSlice>();
   slice.clear();
   // Compared as distances from the end, exactly as the thickness was computed, so that the
   // min_slice_points-th point is never lost to rounding.
@@ -77,7 +78,7 @@ projectSlice(const std::vector<Eigen::Vector3d>& points, double z_end, double th
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
   double max_distance = 0.0;
   // Each point's distance from the centroid, computed once for the loops below.
-  static thread_local std::vector<double> distances;
+  auto& distances = threadBuffer<std::vector<double>, struct ProjectedSliceDistances>();
   distances.resize(slice.size());
   for (std::size_t i = 0; i < slice.size(); ++i) {
     const Eigen::Vector2d d = slice[i] - centroid;
@@ -184,7 +185,8 @@ extractProjectedEnds(const std::vector<Eigen::Vector3d>& points,
   Eigen::Vector3d hi = -lo;
   // Kept between calls, as the estimators keep theirs: allocating these afresh each time faulted
   // their pages in afresh.
-  static thread_local std::vector<double> z, scratch;
+  auto& z = threadBuffer<std::vector<double>, struct ProjectedEndsZ>();
+  auto& scratch = threadBuffer<std::vector<double>, struct ProjectedEndsScratch>();
   z.clear();
   z.reserve(points.size());
   for (const auto& p : points) {

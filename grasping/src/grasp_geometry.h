@@ -5,6 +5,7 @@
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/grasping/grasp.h>
 #include <pcl_grasp/grasping/grasp_estimator.h>
+#include <pcl_grasp/thread_buffer.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -32,7 +33,7 @@ finitePoints(const GraspRequest& request, const std::string& estimator, std::siz
 {
   if (!request.cloud)
     throw InputError(estimator + ": no input cloud");
-  static thread_local std::vector<Eigen::Vector3f> points;
+  auto& points = threadBuffer<std::vector<Eigen::Vector3f>, struct FinitePoints>();
   points.clear();
   points.reserve(request.cloud->size());
   for (const auto& p : *request.cloud)

@@ -564,7 +564,7 @@ TEST(CylinderHandleEstimation, IntersectConvexIsPlainSutherlandHodgman)
     a = convexHull2D(a);
     b = convexHull2D(b);
     const auto expected = plain(a, b);
-    const auto result = pcl_grasp::cylinder_handle_detail::intersectConvex(a, b);
+    const auto result = pcl_grasp::convex_intersection::intersectConvex(a, b);
     ASSERT_EQ(result.size(), expected.size());
     for (std::size_t i = 0; i < result.size(); ++i)
       ASSERT_EQ(result[i], expected[i]);
@@ -574,13 +574,13 @@ TEST(CylinderHandleEstimation, IntersectConvexIsPlainSutherlandHodgman)
 TEST(CylinderHandleEstimation, IntersectConvexMatchesPlainSutherlandHodgmanOnLargeMirroredOutlines)
 {
   const auto plain = plainSutherlandHodgman;
-  // The symmetry search's case: a round outline of many vertices (several 64-bit words of
-  // inside flags) against its own mirror image, which cuts a sliver at nearly every edge.
+  // The symmetry search's case: a round outline of many vertices (enough for the cuts to be
+  // walked to) against its own mirror image, which cuts a sliver at nearly every edge. One
+  // scratch ring serves outlines of every size.
   std::mt19937_64 engine(5);
   std::uniform_real_distribution<double> jitter(-1e-4, 1e-4);
-  std::vector<Eigen::Vector2d> output, input;
-  std::vector<double> sides;
-  std::vector<std::uint64_t> inside;
+  std::vector<Eigen::Vector2d> output;
+  pcl_grasp::convex_intersection::ClipRing ring;
   for (const int n : {63, 64, 65, 128, 129, 300}) {
     std::vector<Eigen::Vector2d> outline;
     for (int i = 0; i < n; ++i) {
@@ -594,8 +594,7 @@ TEST(CylinderHandleEstimation, IntersectConvexMatchesPlainSutherlandHodgmanOnLar
       for (std::size_t i = 0, m = outline.size(); i < m; ++i)
         mirrored[m - 1 - i] = 2.0 * outline[i].dot(u) * u - outline[i];
       const auto expected = plain(outline, mirrored);
-      pcl_grasp::cylinder_handle_detail::intersectConvex(outline, mirrored, output, input, sides,
-                                                         inside);
+      pcl_grasp::convex_intersection::intersectConvex(outline, mirrored, output, ring);
       ASSERT_EQ(output.size(), expected.size()) << n << " vertices, angle " << angle;
       for (std::size_t i = 0; i < output.size(); ++i)
         ASSERT_EQ(output[i], expected[i]) << n << " vertices, angle " << angle << ", vertex " << i;
@@ -620,7 +619,7 @@ TEST(CylinderHandleEstimation, IntersectConvexMatchesPlainSutherlandHodgmanOnLar
     for (auto& p : b)
       p = Eigen::Rotation2Dd(turn) * p + shift;
     const auto expected = plain(a, b);
-    pcl_grasp::cylinder_handle_detail::intersectConvex(a, b, output, input, sides, inside);
+    pcl_grasp::convex_intersection::intersectConvex(a, b, output, ring);
     ASSERT_EQ(output.size(), expected.size()) << "trial " << trial;
     for (std::size_t i = 0; i < output.size(); ++i)
       ASSERT_EQ(output[i], expected[i]) << "trial " << trial << ", vertex " << i;
@@ -628,7 +627,7 @@ TEST(CylinderHandleEstimation, IntersectConvexMatchesPlainSutherlandHodgmanOnLar
   // Vertices exactly on a clip edge's line count as inside, as in the plain loop.
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const std::vector<Eigen::Vector2d> shifted = {{0.5, 0}, {1.5, 0}, {1.5, 1}, {0.5, 1}};
-  pcl_grasp::cylinder_handle_detail::intersectConvex(square, shifted, output, input, sides, inside);
+  pcl_grasp::convex_intersection::intersectConvex(square, shifted, output, ring);
   EXPECT_EQ(output, plain(square, shifted));
   EXPECT_EQ(pcl_grasp::cylinder_handle_detail::signedArea(output), 0.5);
 }

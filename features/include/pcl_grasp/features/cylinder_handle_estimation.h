@@ -1,6 +1,7 @@
 #pragma once
 
 #include <pcl_grasp/features/global_shape_feature.h>
+#include <pcl_grasp/features/impl/convex_intersection.hpp>
 
 #include <pcl/point_types.h>
 
@@ -172,9 +173,8 @@ private:
   Result result_;
 
   // Reused between calls: the symmetry search clips about a hundred polygons.
-  std::vector<Eigen::Vector2d> mirrored_, clipped_, clip_scratch_;
-  std::vector<double> clip_sides_;
-  std::vector<std::uint64_t> clip_inside_;
+  std::vector<Eigen::Vector2d> mirrored_, clipped_;
+  convex_intersection::ClipRing clip_ring_;
 };
 
 }  // namespace pcl_grasp

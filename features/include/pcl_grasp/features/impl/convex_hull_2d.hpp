@@ -4,6 +4,8 @@
 // ends' outlines). Exact in the sense that matters to them: the vertices are input points, and
 // the hull of a set is the same whichever of its inner points are dropped first.
 
+#include <pcl_grasp/thread_buffer.h>
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -40,7 +42,7 @@ monotoneChain(const std::vector<Eigen::Vector2d>& points)
   if (points.size() < 3)
     return points;
   // The chain is built in a buffer kept between calls; only the hull is returned.
-  static thread_local std::vector<Eigen::Vector2d> hull;
+  auto& hull = threadBuffer<std::vector<Eigen::Vector2d>, struct MonotoneChainHull>();
   if (hull.size() < 2 * points.size())
     hull.resize(2 * points.size());
   std::size_t k = 0;
@@ -99,7 +101,7 @@ keepHullCandidates(std::vector<Eigen::Vector2d>& points)
   std::array<double, kSectors> farthest_distance;
   farthest_distance.fill(-1.0);
   // Each point's sector, or kSectors at the centre (kept: not worth testing).
-  static thread_local std::vector<std::uint8_t> sector_of;
+  auto& sector_of = threadBuffer<std::vector<std::uint8_t>, struct HullCandidateSectors>();
   sector_of.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector2d d = points[i] - centre;

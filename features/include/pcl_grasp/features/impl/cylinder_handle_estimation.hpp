@@ -3,14 +3,11 @@
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/features/cylinder_handle_estimation.h>
 #include <pcl_grasp/features/impl/convex_hull_2d.hpp>
+#include <pcl_grasp/thread_buffer.h>
 
 #include <pcl/surface/convex_hull.h>
 
 #include <Eigen/Eigenvalues>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include <algorithm>
 #include <array>
@@ -86,226 +83,6 @@ simplifyConvex(const std::vector<Eigen::Vector2d>& polygon, double tolerance)
     }
   }
   return kept.size() >= 3 ? kept : polygon;
-}
-
-/** sides[v] = cross(a, b, polygon[v]) for every vertex, and bit v of inside set where it is >= 0
- * (not for NaN); the bits past the last vertex stay 0. */
-inline void
-sidesOfAll(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-           const std::vector<Eigen::Vector2d>& polygon, std::vector<double>& sides,
-           std::vector<std::uint64_t>& inside)
-{
-  const std::size_t n = polygon.size();
-  inside.assign((n + 63) / 64, 0);
-  std::size_t v = 0;
-#if defined(__SSE2__)
-  // cross(a, b, p) for two vertices at a time, the same operations on each lane, and a word of
-  // bits at a time in a register.
-  const __m128d ax = _mm_set1_pd(a.x()), ay = _mm_set1_pd(a.y());
-  const __m128d ex = _mm_set1_pd(b.x() - a.x()), ey = _mm_set1_pd(b.y() - a.y());
-  for (std::size_t word = 0; v + 2 <= n; ++word) {
-    std::uint64_t bits = 0;
-    for (unsigned shift = 0; shift < 64 && v + 2 <= n; shift += 2, v += 2) {
-      const __m128d p0 = _mm_loadu_pd(polygon[v].data());
-      const __m128d p1 = _mm_loadu_pd(polygon[v + 1].data());
-      const __m128d px = _mm_unpacklo_pd(p0, p1), py = _mm_unpackhi_pd(p0, p1);
-      const __m128d side = _mm_sub_pd(_mm_mul_pd(ex, _mm_sub_pd(py, ay)),
-                                      _mm_mul_pd(ey, _mm_sub_pd(px, ax)));
-      _mm_storeu_pd(&sides[v], side);
-      bits |= static_cast<std::uint64_t>(_mm_movemask_pd(_mm_cmpge_pd(side, _mm_setzero_pd())))
-              << shift;
-    }
-    inside[word] = bits;
-  }
-#endif
-  for (; v < n; ++v) {
-    sides[v] = cross(a, b, polygon[v]);
-    inside[v >> 6] |= static_cast<std::uint64_t>(sides[v] >= 0.0) << (v & 63);
-  }
-}
-
-/** sidesOfAll for a convex polygon, computing the sides of only the vertices near the clip line:
- * walking from vertex start down to the least side, then out while sides stay below margin.
- * Every other vertex is then farther inside than margin (the sides along a convex polygon fall
- * to one minimum and rise to one maximum; margin and rise_tolerance lie far above the rounding of
- * a side, and of the crossing points that make the polygon convex only to within rounding), so
- * its bit is set without computing it, as the full pass would have set it. Only the sides of
- * the visited vertices are written. Returns false, having decided nothing, where the walk does
- * not end within the polygon (the caller then takes the full pass); least is the vertex of the
- * least side. */
-inline bool
-sidesNearLine(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-              const std::vector<Eigen::Vector2d>& polygon, std::size_t start, double margin,
-              double rise_tolerance, std::vector<double>& sides,
-              std::vector<std::uint64_t>& inside, std::size_t& least)
-{
-  const std::size_t n = polygon.size();
-  const auto side = [&](std::size_t i) { return sides[i] = cross(a, b, polygon[i]); };
-  const auto step = [n](std::size_t i, bool forward) { return forward ? (i + 1 == n ? 0 : i + 1)
-                                                                      : (i == 0 ? n - 1 : i - 1); };
-  least = start;
-  double least_side = side(start);
-  if (!(least_side == least_side))
-    return false;
-  std::size_t visited = 1;
-  // Downhill both ways: from a slope one way ends at once, from a flat or a peak both descend.
-  for (const bool forward : {true, false}) {
-    std::size_t i = start;
-    double current = sides[start];
-    for (;;) {
-      const std::size_t j = step(i, forward);
-      if (j == start || ++visited > n)
-        return false;
-      const double next = side(j);
-      if (next != next)
-        return false;
-      if (!(next <= current + rise_tolerance))
-        break;
-      i = j;
-      current = next;
-      if (current < least_side) {
-        least_side = current;
-        least = i;
-      }
-    }
-  }
-  inside.assign((n + 63) / 64, ~std::uint64_t{0});
-  if (n % 64 != 0)
-    inside.back() = (std::uint64_t{1} << (n % 64)) - 1;
-  if (least_side >= margin)
-    return true;
-  const auto markOutside = [&](std::size_t i) {
-    if (!(sides[i] >= 0.0))
-      inside[i >> 6] &= ~(std::uint64_t{1} << (i & 63));
-  };
-  markOutside(least);
-  // Out from the least side while the sides stay below the margin; the first vertex past on
-  // either end has its side computed too (a crossing may need it).
-  std::size_t run = 1;
-  for (const bool forward : {true, false}) {
-    std::size_t i = least;
-    for (;;) {
-      const std::size_t j = step(i, forward);
-      if (++run > n)
-        return false;
-      const double next = side(j);
-      if (next != next)
-        return false;
-      if (!(next < margin))
-        break;
-      markOutside(j);
-      i = j;
-    }
-  }
-  return true;
-}
-
-/** Intersection of two counter-clockwise convex polygons (Sutherland-Hodgman), in output; input,
- * sides and inside are scratch space, so that the symmetry search's hundred clips allocate
- * nothing.
- *
- * The output is the plain algorithm's, vertex for vertex and bit for bit: every vertex is kept
- * or dropped on the sign of the same cross product, and the crossings are computed alike. What
- * is saved: the clip edges come in order around the polygon, so after the first the vertices an
- * edge can cut are found by a short walk from where the last cut was (sidesNearLine), and the
- * kept vertices are copied in runs. */
-inline void
-intersectConvex(const std::vector<Eigen::Vector2d>& subject,
-                const std::vector<Eigen::Vector2d>& clip, std::vector<Eigen::Vector2d>& output,
-                std::vector<Eigen::Vector2d>& input, std::vector<double>& sides,
-                std::vector<std::uint64_t>& inside)
-{
-  output.assign(subject.begin(), subject.end());
-  // Sides are cross products, of the order of the squared size of the polygons.
-  double size2 = 0.0;
-  for (const auto* polygon : {&subject, &clip})
-    for (const auto& p : *polygon)
-      size2 = std::max(size2, p.squaredNorm());
-  const double margin = 1e-9 * size2, rise_tolerance = 1e-12 * size2;
-  // Small polygons are cheaper to test whole.
-  constexpr std::size_t kWalkFrom = 24;
-  bool have_cursor = false;
-  std::size_t cursor = 0;
-  for (std::size_t e = 0, m = clip.size(); e < m && !output.empty(); ++e) {
-    const Eigen::Vector2d& a = clip[e];
-    const Eigen::Vector2d& b = clip[(e + 1) % m];
-    const std::size_t n = output.size();
-    sides.resize(n);
-    std::size_t least = 0;
-    const bool walked = have_cursor && n >= kWalkFrom && std::isfinite(size2) &&
-                        sidesNearLine(a, b, output, std::min(cursor, n - 1), margin,
-                                      rise_tolerance, sides, inside, least);
-    if (!walked)
-      sidesOfAll(a, b, output, sides, inside);
-    std::size_t count = 0;
-    for (const std::uint64_t word : inside)
-      count += static_cast<std::size_t>(__builtin_popcountll(word));
-    // The loop below would copy every vertex unchanged.
-    if (count == n) {
-      cursor = walked ? least : 0;
-      have_cursor = walked;
-      continue;
-    }
-    const auto isInside = [&inside](std::size_t i) { return (inside[i >> 6] >> (i & 63)) & 1u; };
-    // The first index after i whose bit differs from i's (n if none).
-    const auto runEnd = [&inside, n](std::size_t i, bool in) {
-      if (i >= n)
-        return n;
-      std::size_t word = i >> 6;
-      std::uint64_t bits = (in ? ~inside[word] : inside[word]) & (~std::uint64_t{0} << (i & 63));
-      while (bits == 0) {
-        if (++word == inside.size())
-          return n;
-        bits = in ? ~inside[word] : inside[word];
-      }
-      return std::min(n, (word << 6) + static_cast<std::size_t>(__builtin_ctzll(bits)));
-    };
-    input.swap(output);
-    // Each vertex gives at most two.
-    output.resize(2 * n);
-    // Vertex by vertex: p_i if inside, then the crossing of edge (i, i + 1) if its ends differ.
-    // Done a run of same-side vertices at a time (a convex outline has one run on each side), the
-    // inside runs copied whole: the same vertices in the same order, the crossings computed alike.
-    std::size_t k = 0;
-    have_cursor = false;
-    for (std::size_t i = 0; i < n;) {
-      const bool in = isInside(i);
-      const std::size_t j = runEnd(i + 1, in);
-      if (in) {
-        // Two doubles each (Eigen's fixed-size vectors copy as their bytes).
-        static_assert(sizeof(Eigen::Vector2d) == 2 * sizeof(double), "Vector2d is not packed");
-        std::memcpy(static_cast<void*>(output[k].data()), input[i].data(),
-                    (j - i) * sizeof(Eigen::Vector2d));
-        k += j - i;
-      }
-      const std::size_t last = j - 1, next = j < n ? j : 0;
-      if (static_cast<bool>(isInside(next)) != in) {
-        const Eigen::Vector2d& p = input[last];
-        const double sp = sides[last];
-        const double sq = sides[next];
-        if (!have_cursor) {
-          // The next edge's cut starts about here.
-          cursor = k;
-          have_cursor = true;
-        }
-        output[k++] = p + (input[next] - p) * (sp / (sp - sq));
-      }
-      i = j;
-    }
-    output.resize(k);
-  }
-}
-
-/** Intersection of two counter-clockwise convex polygons (Sutherland-Hodgman). */
-inline std::vector<Eigen::Vector2d>
-intersectConvex(const std::vector<Eigen::Vector2d>& subject,
-                const std::vector<Eigen::Vector2d>& clip)
-{
-  std::vector<Eigen::Vector2d> output, input;
-  std::vector<double> sides;
-  std::vector<std::uint64_t> inside;
-  intersectConvex(subject, clip, output, input, sides, inside);
-  return output;
 }
 
 /** std::hypot as glibc computes it on x86-64 (its kernel without FMA, glibc 2.35 and later), but
@@ -497,7 +274,7 @@ std::vector<Eigen::Vector2d>
 CylinderHandleEstimation<PointInT>::topViewPolygon(const std::vector<Eigen::Vector3d>& vertices) const
 {
   // Kept between calls: allocating it afresh each time faulted its pages in afresh.
-  static thread_local std::vector<Eigen::Vector2d> projected;
+  auto& projected = threadBuffer<std::vector<Eigen::Vector2d>, struct TopViewProjection>();
   projected.clear();
   for (const auto& v : vertices)
     projected.push_back(v.head<2>());
@@ -529,8 +306,7 @@ CylinderHandleEstimation<PointInT>::mirrorLineAngle(const std::vector<Eigen::Vec
       const Eigen::Vector2d d = polygon[i] - centroid;
       mirrored[n - 1 - i] = centroid + 2.0 * d.dot(u) * u - d;
     }
-    cylinder_handle_detail::intersectConvex(polygon, mirrored, clipped_, clip_scratch_,
-                                            clip_sides_, clip_inside_);
+    convex_intersection::intersectConvex(polygon, mirrored, clipped_, clip_ring_);
     const double common = cylinder_handle_detail::signedArea(clipped_);
     return std::clamp(1.0 - common / area, 0.0, 1.0);
   };
