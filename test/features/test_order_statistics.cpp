@@ -88,3 +88,36 @@ TEST(OrderStatistics, OrderPairNearIsExactWhateverTheGuess)
     }
   }
 }
+
+TEST(OrderStatistics, SelectRankPlacesTheRankThValueAsNthElementDoes)
+{
+  // Random, sorted, reversed and constant values, and values with many copies, at sizes around
+  // the small-set cut-off and past the buffer (std::nth_element itself).
+  std::mt19937_64 engine(21);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> few(0, 3);
+  for (const std::size_t size : {1u, 2u, 15u, 16u, 17u, 40u, 257u, 1024u, 1025u, 3000u}) {
+    for (int kind = 0; kind < 5; ++kind) {
+      std::vector<double> values(size);
+      for (std::size_t i = 0; i < size; ++i) {
+        const double r = unit(engine);
+        values[i] = kind == 0   ? r
+                    : kind == 1 ? static_cast<double>(i)
+                    : kind == 2 ? -static_cast<double>(i)
+                    : kind == 3 ? 0.25
+                                : static_cast<double>(few(engine));
+      }
+      std::vector<double> sorted = values;
+      std::sort(sorted.begin(), sorted.end());
+      for (std::size_t rank = 0; rank < size; rank += 1 + size / 37) {
+        std::vector<double> v = values;
+        pcl_grasp::order_statistics::detail::selectRank(v.data(), size, rank);
+        ASSERT_EQ(v[rank], sorted[rank]) << size << " values of kind " << kind << ", rank " << rank;
+        ASSERT_EQ(*std::max_element(v.begin(), v.begin() + rank + 1), v[rank]);
+        ASSERT_EQ(*std::min_element(v.begin() + rank, v.end()), v[rank]);
+        std::sort(v.begin(), v.end());
+        ASSERT_EQ(v, sorted) << "not a reordering";
+      }
+    }
+  }
+}

@@ -36,6 +36,77 @@ fewestOf(const double* v, std::size_t size, std::size_t count, double* fewest)
   }
 }
 
+/** Reorders v[0, size) so that v[rank] is the rank-th smallest, none before it larger and none
+ * after it smaller, as std::nth_element does. Up to kSelectBuffer values, a quickselect whose
+ * partition writes every value to both sides and counts it on one (no branch on the comparison):
+ * on the few hundred values of a tail, the mispredicted branches of std::nth_element's partition
+ * cost more than the selection (three times what this one takes on the tails of the axis search;
+ * the tails' values come in the points' order, far from random). More values, or more rounds
+ * than a fair selection takes, go to std::nth_element. */
+constexpr std::size_t kSelectBuffer = 1024;
+inline void
+selectRank(double* v, std::size_t size, std::size_t rank)
+{
+  constexpr std::size_t kSmall = 16;
+  if (size > kSelectBuffer) {
+    std::nth_element(v, v + rank, v + size);
+    return;
+  }
+  double high[kSelectBuffer];
+  for (int rounds = 0; size > kSmall; ++rounds) {
+    if (rounds == 32) {
+      std::nth_element(v, v + rank, v + size);
+      return;
+    }
+    // Of seven values spread over the set, sorted, the one at about the rank's fraction: the
+    // part that holds the rank is then the smaller one, most of the time.
+    double sample[7];
+    for (std::size_t q = 0; q < 7; ++q)
+      sample[q] = v[(size - 1) * q / 6];
+    std::sort(sample, sample + 7);
+    const double pivot = sample[std::min<std::size_t>(6, (rank * 6 + size / 2) / size)];
+    // The values below the pivot to the front of v (in place: it never overtakes the reading),
+    // the others to high.
+    std::size_t below = 0, above = 0;
+    for (std::size_t i = 0; i < size; ++i) {
+      const double x = v[i];
+      const bool is_below = x < pivot;
+      v[below] = x;
+      high[above] = x;
+      below += static_cast<std::size_t>(is_below);
+      above += static_cast<std::size_t>(!is_below);
+    }
+    std::copy(high, high + above, v + below);
+    if (rank < below) {
+      size = below;
+      continue;
+    }
+    // With the pivot the least value nothing was dropped: its copies are dropped next.
+    std::size_t dropped = below;
+    if (below == 0) {
+      for (std::size_t i = 0; i < size; ++i) {
+        const double x = v[i];
+        v[i] = v[dropped];
+        v[dropped] = x;
+        dropped += static_cast<std::size_t>(!(pivot < x));
+      }
+      if (rank < dropped)
+        return;
+    }
+    v += dropped;
+    size -= dropped;
+    rank -= dropped;
+  }
+  // Insertion sort of the last few.
+  for (std::size_t i = 1; i < size; ++i) {
+    const double x = v[i];
+    std::size_t j = i;
+    for (; j > 0 && x < v[j - 1]; --j)
+      v[j] = v[j - 1];
+    v[j] = x;
+  }
+}
+
 /** The rank-th and next smallest of v[0, size), reordering them. */
 inline std::pair<double, double>
 pairOf(double* v, std::size_t size, std::size_t rank)
@@ -53,7 +124,7 @@ pairOf(double* v, std::size_t size, std::size_t rank)
     fewestOf<true>(v, size, t, fewest);
     return {fewest[t - 1], t >= 2 ? fewest[t - 2] : fewest[t - 1]};
   }
-  std::nth_element(v, v + rank, v + size);
+  selectRank(v, size, rank);
   const double below = v[rank];
   const double above = rank + 1 < size ? *std::min_element(v + rank + 1, v + size) : below;
   return std::make_pair(below, above);
@@ -126,7 +197,7 @@ orderPair(const std::vector<double>& values, std::size_t k, std::vector<double>&
     if (j < kSample) {
       // Only one order statistic of the sample is needed, not the sample sorted.
       const std::size_t rank = low_side ? j : kSample - 1 - j;
-      std::nth_element(sample.begin(), sample.begin() + rank, sample.end());
+      detail::selectRank(sample.data(), kSample, rank);
       std::pair<double, double> pair;
       if (detail::pairPast(values, k, low_side, sample[rank], scratch, pair))
         return pair;
