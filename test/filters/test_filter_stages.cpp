@@ -1,15 +1,19 @@
 #include <pcl_grasp/errors.h>
 #include <pcl_grasp/filters/filter_stages.h>
 
+#include <pcl/common/io.h>
 #include <pcl/common/transforms.h>
+#include <pcl/filters/voxel_grid.h>
 #include <pcl/filters/passthrough.h>
 #include <pcl/point_types.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -78,6 +82,55 @@ TEST(VoxelGridStage, GridOfOneMillimetreWithTwoMillimetreLeavesGives125Centroids
   }
   EXPECT_EQ(stage->name(), "voxel_grid");
   EXPECT_TRUE(stage->transform().matrix().isIdentity());
+}
+
+TEST(VoxelGridStage, IsPclsVoxelGridOfAllFieldsBitForBit)
+{
+  // Random points, many voxels with several: the stage's PointXYZ centroids (of the coordinates
+  // alone) and its PointXYZRGB ones (of every field) are those of pcl::VoxelGrid as a PCL user
+  // sets it up, value for value and in the same order.
+  std::mt19937 engine(17);
+  std::uniform_real_distribution<float> coordinate(-0.02f, 0.03f);
+  std::uniform_int_distribution<int> channel(0, 255);
+  pcl::PointCloud<pcl::PointXYZRGB>::Ptr coloured(new pcl::PointCloud<pcl::PointXYZRGB>);
+  for (int i = 0; i < 5000; ++i) {
+    pcl::PointXYZRGB p(static_cast<std::uint8_t>(channel(engine)),
+                       static_cast<std::uint8_t>(channel(engine)),
+                       static_cast<std::uint8_t>(channel(engine)));
+    p.x = coordinate(engine);
+    p.y = coordinate(engine);
+    p.z = 0.3f * coordinate(engine);
+    coloured->push_back(p);
+  }
+  auto plain = std::make_shared<Cloud>();
+  pcl::copyPointCloud(*coloured, *plain);
+
+  const auto expectSame = [](const auto& stage_output, const auto& pcl_output) {
+    ASSERT_EQ(stage_output.size(), pcl_output.size());
+    for (std::size_t i = 0; i < stage_output.size(); ++i) {
+      ASSERT_EQ(stage_output[i].x, pcl_output[i].x) << i;
+      ASSERT_EQ(stage_output[i].y, pcl_output[i].y) << i;
+      ASSERT_EQ(stage_output[i].z, pcl_output[i].z) << i;
+    }
+  };
+  Cloud stage_plain, pcl_plain;
+  pcl_grasp::makeVoxelGridStage<pcl::PointXYZ>({0.004f, 1})->apply(plain, stage_plain);
+  pcl::VoxelGrid<pcl::PointXYZ> voxel_grid;
+  voxel_grid.setLeafSize(0.004f, 0.004f, 0.004f);
+  voxel_grid.setInputCloud(plain);
+  voxel_grid.filter(pcl_plain);
+  ASSERT_LT(pcl_plain.size(), 1000u);  // voxels of several points each
+  expectSame(stage_plain, pcl_plain);
+
+  pcl::PointCloud<pcl::PointXYZRGB> stage_coloured, pcl_coloured;
+  pcl_grasp::makeVoxelGridStage<pcl::PointXYZRGB>({0.004f, 1})->apply(coloured, stage_coloured);
+  pcl::VoxelGrid<pcl::PointXYZRGB> coloured_grid;
+  coloured_grid.setLeafSize(0.004f, 0.004f, 0.004f);
+  coloured_grid.setInputCloud(coloured);
+  coloured_grid.filter(pcl_coloured);
+  expectSame(stage_coloured, pcl_coloured);
+  for (std::size_t i = 0; i < stage_coloured.size(); ++i)
+    ASSERT_EQ(stage_coloured[i].rgba, pcl_coloured[i].rgba) << "colours are averaged too";
 }
 
 TEST(VoxelGridStage, MinPointsPerVoxelDropsSparseVoxels)

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 namespace pcl_grasp
 {
@@ -29,6 +30,11 @@ VoxelGridStage<PointT>::makeFilter(const std::string& name, const VoxelGridParam
   const float leaf = parameters.leaf_size_m;
   filter->setLeafSize(leaf, leaf, leaf);
   filter->setMinimumPointsNumberPerVoxel(parameters.min_points_per_voxel);
+  // A PointXYZ has no field but x, y and z: PCL's centroid of the coordinates alone is then the
+  // same sums and the same quotient as its centroid of all fields, without the per-field
+  // accumulator (about 5% of the filter's time).
+  if constexpr (std::is_same_v<PointT, pcl::PointXYZ>)
+    filter->setDownsampleAllData(false);
   return filter;
 }
 
