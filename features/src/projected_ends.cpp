@@ -63,12 +63,16 @@ projectSlice(const std::vector<Eigen::Vector3d>& points, double z_end, double th
   end.z_low = lower ? z_end : z_end - thickness;
   end.z_high = lower ? z_end + thickness : z_end;
   auto& slice = threadBuffer<std::vector<Eigen::Vector2d>, struct ProjectedSlice>();
-  slice.clear();
   // Compared as distances from the end, exactly as the thickness was computed, so that the
-  // min_slice_points-th point is never lost to rounding.
-  for (const auto& p : points)
-    if ((lower ? p.z() - z_end : z_end - p.z()) <= thickness)
-      slice.emplace_back(p.x(), p.y());
+  // min_slice_points-th point is never lost to rounding. Every point written, counted if in the
+  // slice: no branch to mispredict.
+  slice.resize(points.size());
+  std::size_t count = 0;
+  for (const auto& p : points) {
+    slice[count] = p.head<2>();
+    count += static_cast<std::size_t>((lower ? p.z() - z_end : z_end - p.z()) <= thickness);
+  }
+  slice.resize(count);
   end.slice_points = slice.size();
 
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
@@ -187,12 +191,12 @@ extractProjectedEnds(const std::vector<Eigen::Vector3d>& points,
   // their pages in afresh.
   auto& z = threadBuffer<std::vector<double>, struct ProjectedEndsZ>();
   auto& scratch = threadBuffer<std::vector<double>, struct ProjectedEndsScratch>();
-  z.clear();
-  z.reserve(points.size());
-  for (const auto& p : points) {
+  z.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d& p = points[i];
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
-    z.push_back(p.z());
+    z[i] = p.z();
   }
   const double object_size = (hi - lo).norm();
   if (!(object_size > 0.0))

@@ -34,11 +34,14 @@ finitePoints(const GraspRequest& request, const std::string& estimator, std::siz
   if (!request.cloud)
     throw InputError(estimator + ": no input cloud");
   auto& points = threadBuffer<std::vector<Eigen::Vector3f>, struct FinitePoints>();
-  points.clear();
-  points.reserve(request.cloud->size());
-  for (const auto& p : *request.cloud)
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
-      points.emplace_back(p.x, p.y, p.z);
+  // Every point written, counted if finite: no branch to mispredict.
+  points.resize(request.cloud->size());
+  std::size_t count = 0;
+  for (const auto& p : *request.cloud) {
+    points[count] = Eigen::Vector3f(p.x, p.y, p.z);
+    count += static_cast<std::size_t>(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+  }
+  points.resize(count);
   if (points.size() < min_points)
     throw InputError(estimator + ": needs at least " + std::to_string(min_points) +
                      " finite points, got " + std::to_string(points.size()));

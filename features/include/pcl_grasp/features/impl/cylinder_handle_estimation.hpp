@@ -275,9 +275,9 @@ CylinderHandleEstimation<PointInT>::topViewPolygon(const std::vector<Eigen::Vect
 {
   // Kept between calls: allocating it afresh each time faulted its pages in afresh.
   auto& projected = threadBuffer<std::vector<Eigen::Vector2d>, struct TopViewProjection>();
-  projected.clear();
-  for (const auto& v : vertices)
-    projected.push_back(v.head<2>());
+  projected.resize(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    projected[i] = vertices[i].head<2>();
   std::vector<Eigen::Vector2d> polygon = convex_hull_2d::convexHullOf(projected);
   double extent = 0.0;
   for (const auto& p : polygon)

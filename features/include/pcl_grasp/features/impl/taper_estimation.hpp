@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -43,7 +44,9 @@ TaperEstimation<PointInT>::sliceAxis(const std::vector<Eigen::Vector3d>& points,
   const std::size_t m = parameters_.min_points_per_slice;
   const std::size_t n = points.size();
 
+  double counted = std::numeric_limits<double>::quiet_NaN();  // the thickness last counted at
   const auto count = [&](double t) {
+    counted = t;
     std::size_t lower = 0, upper = 0, either = 0;
     for (const auto& p : points) {
       const double c = p[axis];
@@ -78,7 +81,8 @@ TaperEstimation<PointInT>::sliceAxis(const std::vector<Eigen::Vector3d>& points,
       t = std::min(k * step, half);
     }
   }
-  count(t);
+  if (!(counted == t))
+    count(t);
   slice_thickness_[axis] = t;
 }
 
