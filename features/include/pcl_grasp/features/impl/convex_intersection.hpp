@@ -90,8 +90,15 @@ intersectConvex(const std::vector<Eigen::Vector2d>& subject,
       }
       return vertex.side;
     };
-    const auto step = [&vertices](std::uint32_t v, bool forward) {
-      return forward ? vertices[v].next : vertices[v].previous;
+    // One step of a walk, from i to j (backwards if not forward) and its side; false once the
+    // walk has taken more steps than there are vertices, or at a NaN.
+    const auto walkOn = [&](std::uint32_t i, bool forward, std::size_t& steps, std::uint32_t& j,
+                            double& value) {
+      j = forward ? vertices[i].next : vertices[i].previous;
+      if (++steps > count)
+        return false;
+      value = side(j);
+      return value == value;
     };
 
     // The vertices that may be outside: first to last along the ring, between two inside ones.
@@ -106,13 +113,9 @@ intersectConvex(const std::vector<Eigen::Vector2d>& subject,
         std::uint32_t i = cursor;
         double current = vertices[cursor].side;
         while (walked) {
-          const std::uint32_t j = step(i, forward);
-          if (j == cursor || ++visited > count) {
-            walked = false;
-            break;
-          }
-          const double next = side(j);
-          if (next != next) {
+          std::uint32_t j;
+          double next;
+          if (!walkOn(i, forward, visited, j, next) || j == cursor) {
             walked = false;
             break;
           }
@@ -137,13 +140,9 @@ intersectConvex(const std::vector<Eigen::Vector2d>& subject,
       for (const bool forward : {true, false}) {
         std::uint32_t i = least;
         while (walked) {
-          const std::uint32_t j = step(i, forward);
-          if (++run > count) {
-            walked = false;
-            break;
-          }
-          const double next = side(j);
-          if (next != next) {
+          std::uint32_t j;
+          double next;
+          if (!walkOn(i, forward, run, j, next)) {
             walked = false;
             break;
           }
