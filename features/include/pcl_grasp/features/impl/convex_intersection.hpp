@@ -170,22 +170,32 @@ intersectConvex(const std::vector<Eigen::Vector2d>& subject,
         for (std::size_t k = 0; k < count; ++k, v = vertices[v].next)
           outside += static_cast<std::size_t>(!(side(v) >= 0.0));
       }
-      const bool any_inside = outside < count, any_outside = outside > 0;
-      if (any_inside && any_outside) {
-        before = head;
-        while (!(vertices[before].side >= 0.0))
-          before = vertices[before].next;
-        after = before;
-      }
       have_cursor = false;
-      if (!any_inside) {
+      if (outside == count) {
         count = 0;
         break;
       }
-      if (!any_outside)
+      if (outside == 0)
         continue;
-      first = vertices[before].next;
-      last = vertices[before].previous;
+      // The run of outside vertices around the first one from the head, if it holds them all (as
+      // on a convex polygon), else every vertex but an inside one.
+      const auto isOutside = [&vertices](std::uint32_t v) { return !(vertices[v].side >= 0.0); };
+      first = head;
+      while (!isOutside(first))
+        first = vertices[first].next;
+      last = first;
+      std::size_t run = 1;
+      for (; isOutside(vertices[first].previous); ++run)
+        first = vertices[first].previous;
+      for (; isOutside(vertices[last].next); ++run)
+        last = vertices[last].next;
+      before = vertices[first].previous;
+      after = vertices[last].next;
+      if (run != outside) {
+        after = before;
+        first = vertices[before].next;
+        last = vertices[before].previous;
+      }
     }
 
     // The plain algorithm, from before to after: each vertex kept if inside, and a crossing
@@ -195,7 +205,8 @@ intersectConvex(const std::vector<Eigen::Vector2d>& subject,
     std::uint32_t tail = before;  // the last vertex of the clipped chain so far
     std::uint32_t u = before;
     bool u_inside = true;
-    const auto cross_to = [&](std::uint32_t v) {
+    // Inlined, so that the two crossings' divisions of an edge overlap (GCC 12 made it a call).
+    const auto cross_to = [&](std::uint32_t v) __attribute__((always_inline)) {
       const Eigen::Vector2d p = vertices[u].point;
       const double sp = vertices[u].side;
       const double sq = vertices[v].side;
