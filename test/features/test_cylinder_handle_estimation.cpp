@@ -624,6 +624,22 @@ TEST(CylinderHandleEstimation, IntersectConvexMatchesPlainSutherlandHodgmanOnLar
     for (std::size_t i = 0; i < output.size(); ++i)
       ASSERT_EQ(output[i], expected[i]) << "trial " << trial << ", vertex " << i;
   }
+  // A star (not convex, under the size at which cuts are walked to) has several runs of vertices
+  // outside one edge: each run is cut as the plain loop cuts it.
+  std::vector<Eigen::Vector2d> star;
+  for (int i = 0; i < 14; ++i) {
+    const double t = 2.0 * M_PI * i / 14, r = i % 2 == 0 ? 1.0 : 0.4;
+    star.emplace_back(r * std::cos(t), r * std::sin(t));
+  }
+  for (const double reach : {0.3, 0.6, 0.9}) {
+    const std::vector<Eigen::Vector2d> box = {{-reach, -reach}, {reach, -reach}, {reach, reach},
+                                              {-reach, reach}};
+    const auto expected = plain(star, box);
+    pcl_grasp::convex_intersection::intersectConvex(star, box, output, ring);
+    ASSERT_EQ(output.size(), expected.size()) << "box of half-width " << reach;
+    for (std::size_t i = 0; i < output.size(); ++i)
+      ASSERT_EQ(output[i], expected[i]) << "box of half-width " << reach << ", vertex " << i;
+  }
   // Vertices exactly on a clip edge's line count as inside, as in the plain loop.
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const std::vector<Eigen::Vector2d> shifted = {{0.5, 0}, {1.5, 0}, {1.5, 1}, {0.5, 1}};
