@@ -7,7 +7,6 @@
 #include <Eigen/Core>
 
 #include <memory>
-#include <cstdint>
 #include <vector>
 
 namespace pcl_grasp
@@ -111,16 +110,6 @@ private:
   // Buffers kept between calls: fresh ones cost a page fault per 4 KiB on every compute().
   mutable std::vector<double> values_scratch_, along_u_scratch_, along_v_scratch_, tail_scratch_,
       reach_scratch_, shifted_scratch_;
-  /** The points that can be in the low or high tail of a pair of axes' coordinates while the
-   * axis search turns them (see refineAxes): their indices, the first low_count and high_count
-   * of low and high. */
-  struct Tails
-  {
-    std::vector<std::uint32_t> low, high;
-    std::size_t low_count = 0, high_count = 0;
-    double step = 0.0;  // first margin around the last order statistics
-  };
-  mutable Tails tails_u_, tails_v_;
 };
 
 }  // namespace pcl_grasp

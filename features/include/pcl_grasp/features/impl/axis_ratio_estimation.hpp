@@ -129,6 +129,11 @@ AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& po
   // smallest w is then at most that of a + d, so only points with a - d below it can be in the
   // low tail, and likewise for the high one: the quantiles of the tails alone are those of all
   // points, at a fraction of the cost. The slack covers the rounding of w.
+  struct Tails
+  {
+    std::vector<std::size_t> low, high;
+    double step = 0.0;  // first margin around the last order statistics
+  };
   // The last order statistics of one tail: the pattern search turns by small angles, so the
   // next ones are near them, and only the values near them need selecting from.
   struct Last
@@ -154,22 +159,14 @@ AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& po
       shifted[i] = a[i] - reach[i];
     const double high_limit =
         order_statistics::orderPair(shifted, rank_high, tail_scratch_).first - slack;
-    // Every index written, counted where it belongs: no branch to mispredict.
-    if (tails.low.size() < n) {
-      tails.low.resize(n);
-      tails.high.resize(n);
-    }
-    std::uint32_t* low = tails.low.data();
-    std::uint32_t* high = tails.high.data();
-    std::size_t low_count = 0, high_count = 0;
+    tails.low.clear();
+    tails.high.clear();
     for (std::size_t i = 0; i < n; ++i) {
-      low[low_count] = static_cast<std::uint32_t>(i);
-      high[high_count] = static_cast<std::uint32_t>(i);
-      low_count += static_cast<std::size_t>(a[i] - reach[i] <= low_limit);
-      high_count += static_cast<std::size_t>(a[i] + reach[i] >= high_limit);
+      if (a[i] - reach[i] <= low_limit)
+        tails.low.push_back(i);
+      if (a[i] + reach[i] >= high_limit)
+        tails.high.push_back(i);
     }
-    tails.low_count = low_count;
-    tails.high_count = high_count;
     tails.step = 1e-3 * scale;
   };
   // The rank-th and next order statistics of the tail, interpolated at the position's fraction.
@@ -189,18 +186,15 @@ AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& po
   const auto extentAt = [&](const std::vector<double>& a, const std::vector<double>& b,
                             const Tails& tails, double c, double s, Last& last_low,
                             Last& last_high) {
-    const auto turned = [&](const std::vector<std::uint32_t>& indices, std::size_t count) {
-      values.resize(count);
-      double* out = values.data();
-      const std::uint32_t* index = indices.data();
-      for (std::size_t k = 0; k < count; ++k)
-        out[k] = c * a[index[k]] + s * b[index[k]];
-    };
-    turned(tails.low, tails.low_count);
+    values.clear();
+    for (const auto i : tails.low)
+      values.push_back(c * a[i] + s * b[i]);
     const double low = quantile(rank_low, position_low, tails, true, last_low);
-    turned(tails.high, tails.high_count);
+    values.clear();
+    for (const auto i : tails.high)
+      values.push_back(c * a[i] + s * b[i]);
     const double high =
-        quantile(rank_high - (n - tails.high_count), position_high, tails, false, last_high);
+        quantile(rank_high - (n - tails.high.size()), position_high, tails, false, last_high);
     return std::max(0.0, high - low);
   };
 
@@ -208,8 +202,7 @@ AxisRatioEstimation<PointInT>::refineAxes(const std::vector<Eigen::Vector3d>& po
   std::vector<double>& along_v = along_v_scratch_;
   along_u.resize(n);
   along_v.resize(n);
-  Tails& tails_u = tails_u_;
-  Tails& tails_v = tails_v_;
+  Tails tails_u, tails_v;
   for (const auto& [u, v] : {std::pair<int, int>{0, 1}, {0, 2}, {1, 2}}) {
     for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Vector3d d = points[i] - centroid_;
