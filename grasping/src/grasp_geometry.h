@@ -39,7 +39,8 @@ finitePoints(const GraspRequest& request, const std::string& estimator, std::siz
   std::size_t count = 0;
   for (const auto& p : *request.cloud) {
     points[count] = Eigen::Vector3f(p.x, p.y, p.z);
-    count += static_cast<std::size_t>(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+    const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    count += static_cast<std::size_t>(finite);
   }
   points.resize(count);
   if (points.size() < min_points)

@@ -158,18 +158,9 @@ intersectConvex(const std::vector<Eigen::Vector2d>& subject,
     if (!walked) {
       // Every side; the ring is then cut open at an inside vertex, if there is one.
       std::size_t outside = 0;
-      if (e == 0) {
-        // Still the subject, in its order: no links to follow.
-        for (std::uint32_t i = 0; i < n0; ++i) {
-          vertices[i].side = convex_hull_2d::cross(a, b, subject[i]);
-          vertices[i].side_edge = stamp;
-          outside += static_cast<std::size_t>(!(vertices[i].side >= 0.0));
-        }
-      } else {
-        std::uint32_t v = head;
-        for (std::size_t k = 0; k < count; ++k, v = vertices[v].next)
-          outside += static_cast<std::size_t>(!(side(v) >= 0.0));
-      }
+      std::uint32_t v = head;
+      for (std::size_t k = 0; k < count; ++k, v = vertices[v].next)
+        outside += static_cast<std::size_t>(!(side(v) >= 0.0));
       have_cursor = false;
       if (outside == count) {
         count = 0;
@@ -221,7 +212,7 @@ intersectConvex(const std::vector<Eigen::Vector2d>& subject,
         cursor = x;
         any_crossing = true;
       }
-      if (u_inside == false && head_dropped) {
+      if (!u_inside && head_dropped) {
         head = x;
         head_dropped = false;
       }
