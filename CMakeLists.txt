@@ -29,15 +29,17 @@ include(CMakePackageConfigHelpers)
 include(cmake/pcl_grasp_dependencies.cmake)
 include(cmake/pcl_grasp_module.cmake)
 
-add_subdirectory(pcl_grasp)
+# The modules bottom to top (docs/architecture.md); each folder defines its own target.
+add_subdirectory(pcl_grasp/core)
+add_subdirectory(pcl_grasp/synthetic)
 add_subdirectory(filters)
-foreach(module features classifiers grasping)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
-    add_subdirectory(${module})
-  endif()
-endforeach()
-# The pipeline and the Classify facade (pcl_grasp/src/pipeline) sit on top of every module.
-include(cmake/pcl_grasp_pipeline.cmake)
+add_subdirectory(pcl_grasp/io)
+add_subdirectory(features)
+add_subdirectory(classifiers)
+add_subdirectory(grasping)
+add_subdirectory(pcl_grasp/pipeline)
+add_subdirectory(pcl_grasp/evaluation)
+add_subdirectory(pcl_grasp/render)
 
 # The umbrella target a user links: pcl_grasp::pcl_grasp.
 add_library(pcl_grasp INTERFACE)

@@ -7,8 +7,8 @@
 #include "progress_bar.h"
 #include "read_limits_options.h"
 
-#include <pcl_grasp/dataset_manifest.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/io/dataset_manifest.h>
 #include <pcl_grasp/io/load_options.h>
 #include <pcl_grasp/io/object_loader.h>
 #include <pcl_grasp/pipeline/pipeline.h>

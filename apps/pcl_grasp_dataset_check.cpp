@@ -3,8 +3,8 @@
 #include "app_main.h"
 #include "read_limits_options.h"
 
-#include <pcl_grasp/dataset_manifest.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/io/dataset_manifest.h>
 #include <pcl_grasp/io/geometry_reader.h>
 #include <pcl_grasp/io/object_loader.h>
 

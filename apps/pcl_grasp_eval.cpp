@@ -11,7 +11,7 @@
 #include <pcl_grasp/classifiers/one_vs_rest_svm.h>
 #include <pcl_grasp/classifiers/real_segments.h>
 #include <pcl_grasp/classifiers/synthetic_training_set.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/signature_estimator.h>
 
 #include <boost/algorithm/string.hpp>

@@ -4,8 +4,8 @@
 #include "app_main.h"
 #include "progress_bar.h"
 
-#include <pcl_grasp/errors.h>
-#include <pcl_grasp/pipeline/grasp_evaluation.h>
+#include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/evaluation/grasp_evaluation.h>
 #include <pcl_grasp/pipeline/pipeline_config.h>
 
 #include <boost/program_options.hpp>

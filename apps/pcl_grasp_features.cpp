@@ -3,10 +3,10 @@
 #include "command_line.h"
 #include "read_limits_options.h"
 
-#include <pcl_grasp/dataset_manifest.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/signature_estimator.h>
 #include <pcl_grasp/filters/upright_alignment.h>
+#include <pcl_grasp/io/dataset_manifest.h>
 #include <pcl_grasp/io/load_options.h>
 #include <pcl_grasp/io/object_loader.h>
 

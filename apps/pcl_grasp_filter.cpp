@@ -4,7 +4,7 @@
 #include "read_limits_options.h"
 #include "save_cloud.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/filters/filter_stages.h>
 #include <pcl_grasp/io/object_loader.h>
 

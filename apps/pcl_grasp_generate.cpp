@@ -2,7 +2,7 @@
 #include "app_main.h"
 #include "command_line.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/io/ply_writer.h>
 #include <pcl_grasp/synthetic/household_objects.h>
 

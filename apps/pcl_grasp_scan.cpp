@@ -4,7 +4,7 @@
 #include "read_limits_options.h"
 #include "save_cloud.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/filters/mesh_sampler.h>
 #include <pcl_grasp/filters/virtual_scanner.h>
 #include <pcl_grasp/io/load_options.h>

@@ -8,7 +8,7 @@
 #include <pcl_grasp/classifiers/dataset_views.h>
 #include <pcl_grasp/classifiers/evaluation_protocol.h>
 #include <pcl_grasp/classifiers/model_bundle.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/signature_estimator.h>
 
 #include <boost/algorithm/string.hpp>

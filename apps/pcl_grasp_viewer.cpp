@@ -5,9 +5,9 @@
 #include "input_files.h"
 #include "read_limits_options.h"
 
-#include <pcl_grasp/dataset_manifest.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/grasping/grasp_quality.h>
+#include <pcl_grasp/io/dataset_manifest.h>
 #include <pcl_grasp/io/load_options.h>
 #include <pcl_grasp/io/mesh_loader.h>
 #include <pcl_grasp/io/object_loader.h>

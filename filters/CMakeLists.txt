@@ -1,2 +1,14 @@
-file(GLOB filter_sources CONFIGURE_DEPENDS src/*.cpp)
-pcl_grasp_add_module(filters SOURCES ${filter_sources} DEPENDS pcl_grasp_core)
+# pcl_grasp::filters: mesh sampling, the virtual scanner, upright and principal-axes alignment, and
+# the pipeline's filter stages around PCL's CropBox, VoxelGrid and StatisticalOutlierRemoval.
+pcl_grasp_add_module(filters
+  SOURCES
+    src/alignment_stage.cpp
+    src/filter_stages.cpp
+    src/mesh_sampler.cpp
+    src/outlier_removal_stage.cpp
+    src/pcl_filter_stage.cpp
+    src/principal_axes_alignment.cpp
+    src/upright_alignment.cpp
+    src/virtual_scanner.cpp
+    src/voxel_grid_stage.cpp
+  DEPENDS pcl_grasp_core)

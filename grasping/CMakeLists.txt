@@ -1,5 +1,14 @@
-file(GLOB grasping_sources CONFIGURE_DEPENDS src/*.cpp)
-if(grasping_sources)
-  pcl_grasp_add_module(grasping SOURCES ${grasping_sources}
-                       DEPENDS pcl_grasp_features pcl_grasp_filters pcl_grasp_core)
-endif()
+# pcl_grasp::grasping: the Grasp value, the gripper model, one estimator per class, the planner and
+# the grasp checker (GraspQuality).
+pcl_grasp_add_module(grasping
+  SOURCES
+    src/bottle_grasp.cpp
+    src/grasp.cpp
+    src/grasp_estimator_registry.cpp
+    src/grasp_planner.cpp
+    src/grasp_quality.cpp
+    src/gripper_model.cpp
+    src/hough_handle_grasp.cpp
+    src/mug_handle_grasp.cpp
+    src/plate_rim_grasp.cpp
+  DEPENDS pcl_grasp_features pcl_grasp_core)

@@ -1,6 +1,6 @@
 #include "app_main.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include <boost/program_options/errors.hpp>
 

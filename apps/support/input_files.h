@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include <glob.h>
 

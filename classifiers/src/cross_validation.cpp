@@ -2,7 +2,7 @@
 
 #include <pcl_grasp/classifiers/one_vs_rest_svm.h>
 #include <pcl_grasp/classifiers/prediction.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include <algorithm>
 #include <map>

@@ -1,5 +1,5 @@
 #include <pcl_grasp/classifiers/dataset_split.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include <algorithm>
 #include <map>

@@ -1,6 +1,6 @@
 #include <pcl_grasp/classifiers/dataset_views.h>
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 namespace pcl_grasp
 {

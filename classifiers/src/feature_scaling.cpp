@@ -1,5 +1,5 @@
 #include <pcl_grasp/classifiers/feature_scaling.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include "text_format.h"
 

@@ -1,6 +1,6 @@
 #include <pcl_grasp/classifiers/feature_table.h>
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/filters/filter_stages.h>
 #include <pcl_grasp/filters/upright_alignment.h>
 

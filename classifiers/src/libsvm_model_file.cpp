@@ -1,6 +1,6 @@
 #include "libsvm_model_file.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include "text_format.h"
 

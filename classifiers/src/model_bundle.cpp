@@ -1,5 +1,5 @@
 #include <pcl_grasp/classifiers/model_bundle.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/signature_estimator.h>
 
 #include "text_format.h"

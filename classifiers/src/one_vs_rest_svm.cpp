@@ -1,5 +1,5 @@
 #include <pcl_grasp/classifiers/one_vs_rest_svm.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include "libsvm_model_file.h"
 #include "text_format.h"

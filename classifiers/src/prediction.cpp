@@ -1,5 +1,5 @@
 #include <pcl_grasp/classifiers/prediction.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include <cmath>
 

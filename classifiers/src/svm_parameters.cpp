@@ -1,5 +1,5 @@
 #include <pcl_grasp/classifiers/svm_parameters.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include "text_format.h"
 

@@ -1,6 +1,6 @@
 #include <pcl_grasp/classifiers/synthetic_training_set.h>
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/synthetic/household_objects.h>
 
 #include <Eigen/Geometry>

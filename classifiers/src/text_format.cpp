@@ -1,6 +1,6 @@
 #include "text_format.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include <charconv>
 #include <cmath>

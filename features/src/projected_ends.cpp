@@ -1,8 +1,8 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/core/thread_buffer.h>
 #include <pcl_grasp/features/impl/convex_hull_2d.hpp>
 #include <pcl_grasp/features/impl/order_statistics.hpp>
 #include <pcl_grasp/features/projected_ends.h>
-#include <pcl_grasp/thread_buffer.h>
 
 #include <Eigen/Eigenvalues>
 

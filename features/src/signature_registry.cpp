@@ -1,10 +1,10 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/core/named_registry.h>
 #include <pcl_grasp/features/concatenated_signature_estimator.h>
 #include <pcl_grasp/features/esf_signature_estimator.h>
 #include <pcl_grasp/features/shape_signature_estimator.h>
 #include <pcl_grasp/features/signature_estimator.h>
 #include <pcl_grasp/features/vfh_signature_estimator.h>
-#include <pcl_grasp/named_registry.h>
 
 #include <utility>
 

@@ -1,10 +1,10 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/core/named_registry.h>
 #include <pcl_grasp/grasping/bottle_grasp.h>
 #include <pcl_grasp/grasping/grasp_estimator.h>
 #include <pcl_grasp/grasping/hough_handle_grasp.h>
 #include <pcl_grasp/grasping/mug_handle_grasp.h>
 #include <pcl_grasp/grasping/plate_rim_grasp.h>
-#include <pcl_grasp/named_registry.h>
 
 #include <utility>
 

@@ -2,10 +2,10 @@
 
 // Small geometric helpers the grasp estimators share (not installed).
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/core/thread_buffer.h>
 #include <pcl_grasp/grasping/grasp.h>
 #include <pcl_grasp/grasping/grasp_estimator.h>
-#include <pcl_grasp/thread_buffer.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

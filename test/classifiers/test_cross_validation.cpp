@@ -1,7 +1,7 @@
 #include <pcl_grasp/classifiers/cross_validation.h>
 #include <pcl_grasp/classifiers/feature_table.h>
 #include <pcl_grasp/classifiers/svm_parameters.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include <gtest/gtest.h>
 

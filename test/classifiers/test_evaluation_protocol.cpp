@@ -1,6 +1,6 @@
 #include <pcl_grasp/classifiers/dataset_split.h>
 #include <pcl_grasp/classifiers/evaluation_protocol.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #include <pcl_grasp/classifiers/object_views.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/filters/virtual_scanner.h>
 #include <pcl_grasp/synthetic/household_objects.h>
 

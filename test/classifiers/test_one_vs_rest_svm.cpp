@@ -2,7 +2,7 @@
 #include <pcl_grasp/classifiers/one_vs_rest_svm.h>
 #include <pcl_grasp/classifiers/prediction.h>
 #include <pcl_grasp/classifiers/svm_parameters.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/shape_signature_estimator.h>
 #include <pcl_grasp/filters/mesh_sampler.h>
 #include <pcl_grasp/filters/upright_alignment.h>

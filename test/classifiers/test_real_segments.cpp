@@ -1,5 +1,5 @@
 #include <pcl_grasp/classifiers/real_segments.h>
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include <test_support.h>
 

@@ -1,5 +1,5 @@
-#include <pcl_grasp/errors.h>
-#include <pcl_grasp/triangle_mesh.h>
+#include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/core/triangle_mesh.h>
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 // inputs, and the invariance and bad-input tests both features must pass (typed, instantiated
 // once per feature).
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/projected_circle_fit.h>
 #include <pcl_grasp/features/projected_rectangle_fit.h>
 #include <pcl_grasp/filters/filter_stages.h>

@@ -1,4 +1,4 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/cylinder_handle_estimation.h>
 // For cylinder_handle_detail, the fit's exact-arithmetic shortcuts.
 #include <pcl_grasp/features/impl/cylinder_handle_estimation.hpp>

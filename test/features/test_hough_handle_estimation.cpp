@@ -1,4 +1,4 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/hough_handle_estimation.h>
 #include <pcl_grasp/filters/filter_stages.h>
 #include <pcl_grasp/filters/mesh_sampler.h>

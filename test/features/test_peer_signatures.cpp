@@ -1,4 +1,4 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/esf_signature_estimator.h>
 #include <pcl_grasp/features/vfh_signature_estimator.h>
 #include <pcl_grasp/filters/mesh_sampler.h>

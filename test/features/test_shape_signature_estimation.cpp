@@ -1,4 +1,4 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/axis_ratio_estimation.h>
 #include <pcl_grasp/features/cylinder_handle_estimation.h>
 #include <pcl_grasp/features/hough_handle_estimation.h>

@@ -1,4 +1,4 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/shape_signature.h>
 #include <pcl_grasp/features/shape_signature_estimation.h>
 #include <pcl_grasp/features/shape_signature_estimator.h>

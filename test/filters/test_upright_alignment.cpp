@@ -1,4 +1,4 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/filters/mesh_sampler.h>
 #include <pcl_grasp/filters/upright_alignment.h>
 #include <pcl_grasp/synthetic/primitives.h>

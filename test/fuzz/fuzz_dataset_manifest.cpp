@@ -1,7 +1,7 @@
 // Fuzz target: a dataset manifest (manifest.tsv) through readManifest.
 #include "fuzz_support.h"
 
-#include <pcl_grasp/dataset_manifest.h>
+#include <pcl_grasp/io/dataset_manifest.h>
 
 #include <Eigen/LU>
 

@@ -5,7 +5,7 @@
 // documented way to refuse bad input). Anything else - another exception, a crash, a sanitizer
 // report, a result that breaks its documented invariants - ends the run as a finding.
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include <Eigen/Core>
 

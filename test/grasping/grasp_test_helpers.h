@@ -3,10 +3,10 @@
 // Generated objects for the grasp tests: surface samples, stood upright by UprightAlignment (with
 // yaw normalisation) as the pipeline does, with the transform back to the generator's frame.
 
+#include <pcl_grasp/core/triangle_mesh.h>
 #include <pcl_grasp/filters/mesh_sampler.h>
 #include <pcl_grasp/filters/upright_alignment.h>
 #include <pcl_grasp/grasping/grasp.h>
-#include <pcl_grasp/triangle_mesh.h>
 
 #include <pcl/common/transforms.h>
 #include <pcl/point_types.h>

@@ -1,4 +1,4 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/grasping/grasp.h>
 #include <pcl_grasp/grasping/gripper_model.h>
 

@@ -1,4 +1,4 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/grasping/plate_rim_grasp.h>
 #include <pcl_grasp/synthetic/household_objects.h>
 

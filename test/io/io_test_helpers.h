@@ -2,9 +2,9 @@
 
 // Helpers shared by the io tests: a known mesh, byte encoders, and error-message checks.
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/core/triangle_mesh.h>
 #include <pcl_grasp/io/geometry.h>
-#include <pcl_grasp/triangle_mesh.h>
 
 #include <gtest/gtest.h>
 

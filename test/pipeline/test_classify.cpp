@@ -1,6 +1,6 @@
 #include "pipeline_test_helpers.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/io/object_loader.h>
 #include <pcl_grasp/io/ply_writer.h>
 #include <pcl_grasp/pipeline/classify.h>

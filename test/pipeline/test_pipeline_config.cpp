@@ -1,6 +1,6 @@
 #include "test_support.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/filters/filter_stages.h>
 #include <pcl_grasp/pipeline/filter_stage_registry.h>
 #include <pcl_grasp/pipeline/pipeline_config.h>

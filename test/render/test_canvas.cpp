@@ -1,7 +1,7 @@
 #include "render_test_helpers.h"
 #include "test_support.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/render/canvas.h>
 
 #include <opencv2/imgcodecs.hpp>

@@ -1,6 +1,6 @@
 #include "test_support.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/render/classify_record.h>
 
 #include <gtest/gtest.h>

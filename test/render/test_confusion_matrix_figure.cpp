@@ -1,4 +1,4 @@
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/render/confusion_matrix_figure.h>
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #include "render_test_helpers.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/render/object_sheet.h>
 
 #include <gtest/gtest.h>

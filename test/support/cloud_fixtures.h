@@ -3,9 +3,9 @@
 // Clouds the feature tests share: surface samples of generated meshes, and the same cloud at half
 // the density (the invariance the features promise).
 
+#include <pcl_grasp/core/triangle_mesh.h>
 #include <pcl_grasp/filters/filter_stages.h>
 #include <pcl_grasp/filters/mesh_sampler.h>
-#include <pcl_grasp/triangle_mesh.h>
 
 #include <pcl/point_types.h>
 

@@ -2,7 +2,7 @@
 
 // Plain checks on generated meshes, shared by the synthetic-object tests.
 
-#include <pcl_grasp/triangle_mesh.h>
+#include <pcl_grasp/core/triangle_mesh.h>
 
 #include <cmath>
 #include <map>

@@ -1,6 +1,6 @@
 #include "mesh_checks.h"
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/synthetic/lathe.h>
 
 #include <gtest/gtest.h>

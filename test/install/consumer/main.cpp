@@ -1,7 +1,10 @@
 // A user's program: links pcl_grasp::pcl_grasp from an install tree and chains stages of each module
 // with PCL: generate a mesh, write it, load it back (sampled, in mm with Y up), align it upright;
 // then classify a generated mug with the installed default model (Classify finds the installed
-// models/default/pipeline.yaml next to the library, not in the source tree).
+// models/default/pipeline.yaml next to the library, not in the source tree). <pcl_grasp/errors.h>
+// is the old path of <pcl_grasp/core/errors.h> (docs/architecture.md): code written against it
+// must keep building.
+#include <pcl_grasp/errors.h>
 #include <pcl_grasp/filters/upright_alignment.h>
 #include <pcl_grasp/io/object_loader.h>
 #include <pcl_grasp/io/ply_writer.h>
@@ -33,6 +36,13 @@ main()
   options.mesh_points = 2000;
   auto cloud = pcl_grasp::io::loadObject<pcl::PointXYZ>(path, options);
   std::remove(path.c_str());
+  bool missing_file_is_input_error = false;
+  try {
+    pcl_grasp::io::loadObject<pcl::PointXYZ>("consumer_no_such_file.ply", options);
+  }
+  catch (const pcl_grasp::InputError&) {
+    missing_file_is_input_error = true;
+  }
 
   pcl_grasp::UprightAlignment<pcl::PointXYZ> align;
   align.setInputCloud(cloud);
@@ -41,7 +51,8 @@ main()
 
   pcl::PointXYZ lo, hi;
   pcl::getMinMax3D(upright, lo, hi);
-  const bool ok = upright.size() == 2000 && std::abs(lo.z) < 1e-6f && std::abs(hi.z - 0.1f) < 1e-4f;
+  const bool ok = upright.size() == 2000 && std::abs(lo.z) < 1e-6f &&
+                  std::abs(hi.z - 0.1f) < 1e-4f && missing_file_is_input_error;
   std::cout << (ok ? "consumer: ok" : "consumer: wrong result") << " (" << upright.size()
             << " points, height " << hi.z - lo.z << " m)" << std::endl;
 

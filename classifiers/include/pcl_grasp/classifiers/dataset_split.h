@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl_grasp/dataset_manifest.h>
+#include <pcl_grasp/io/dataset_manifest.h>
 
 #include <cstddef>
 #include <string>

@@ -3,7 +3,7 @@
 #include <pcl_grasp/classifiers/feature_table.h>
 #include <pcl_grasp/classifiers/object_views.h>
 #include <pcl_grasp/classifiers/synthetic_training_set.h>
-#include <pcl_grasp/dataset_manifest.h>
+#include <pcl_grasp/io/dataset_manifest.h>
 
 #include <cstddef>
 #include <functional>

@@ -4,7 +4,7 @@
 #include <pcl_grasp/classifiers/feature_table.h>
 #include <pcl_grasp/classifiers/object_views.h>
 #include <pcl_grasp/classifiers/svm_parameters.h>
-#include <pcl_grasp/dataset_manifest.h>
+#include <pcl_grasp/io/dataset_manifest.h>
 
 #include <cstddef>
 #include <functional>

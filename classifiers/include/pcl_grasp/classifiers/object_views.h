@@ -1,7 +1,7 @@
 #pragma once
 
-#include <pcl_grasp/dataset_manifest.h>
-#include <pcl_grasp/triangle_mesh.h>
+#include <pcl_grasp/core/triangle_mesh.h>
+#include <pcl_grasp/io/dataset_manifest.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

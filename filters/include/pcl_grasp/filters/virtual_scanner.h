@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl_grasp/triangle_mesh.h>
+#include <pcl_grasp/core/triangle_mesh.h>
 
 #include <pcl/point_cloud.h>
 

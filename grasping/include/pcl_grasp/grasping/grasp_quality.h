@@ -1,8 +1,8 @@
 #pragma once
 
+#include <pcl_grasp/core/triangle_mesh.h>
 #include <pcl_grasp/grasping/grasp.h>
 #include <pcl_grasp/grasping/gripper_model.h>
-#include <pcl_grasp/triangle_mesh.h>
 
 #include <Eigen/Core>
 

@@ -4,7 +4,7 @@
 // ends' outlines). Exact in the sense that matters to them: the vertices are input points, and
 // the hull of a set is the same whichever of its inner points are dropped first.
 
-#include <pcl_grasp/thread_buffer.h>
+#include <pcl_grasp/core/thread_buffer.h>
 
 #include <Eigen/Core>
 

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/core/thread_buffer.h>
 #include <pcl_grasp/features/cylinder_handle_estimation.h>
 #include <pcl_grasp/features/impl/convex_hull_2d.hpp>
-#include <pcl_grasp/thread_buffer.h>
 
 #include <pcl/surface/convex_hull.h>
 

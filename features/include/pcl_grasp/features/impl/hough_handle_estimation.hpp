@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/hough_handle_estimation.h>
 
 #include <pcl/kdtree/kdtree_flann.h>

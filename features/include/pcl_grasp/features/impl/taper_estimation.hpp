@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/impl/order_statistics.hpp>
 #include <pcl_grasp/features/taper_estimation.h>
 

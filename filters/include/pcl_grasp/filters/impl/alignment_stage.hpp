@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/filters/alignment_stage.h>
 
 namespace pcl_grasp

@@ -2,7 +2,7 @@
 
 // Steps shared by UprightAlignment and PrincipalAxesAlignment; not part of the public API.
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/filters/filter_stages.h>
 #include <pcl_grasp/filters/impl/alignment_stage.hpp>
 #include <pcl_grasp/filters/impl/outlier_removal_stage.hpp>

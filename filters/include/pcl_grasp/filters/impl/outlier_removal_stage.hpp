@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/filters/impl/pcl_filter_stage.hpp>
 #include <pcl_grasp/filters/outlier_removal_stage.h>
 

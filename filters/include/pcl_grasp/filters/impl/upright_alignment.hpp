@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl_grasp/errors.h>
+#include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/filters/impl/alignment_utils.hpp>
 #include <pcl_grasp/filters/upright_alignment.h>
 

@@ -1,0 +1,13 @@
+# pcl_grasp::pipeline: Pipeline<PointT>, its YAML configuration and registries, and the Classify
+# facade. Sits above every stage module.
+pcl_grasp_add_module(pipeline
+  SOURCES
+    src/classify.cpp
+    src/filter_stage_registry.cpp
+    src/pipeline.cpp
+    src/pipeline_config.cpp
+  DEPENDS pcl_grasp_grasping pcl_grasp_classifiers pcl_grasp_features pcl_grasp_io
+          pcl_grasp_filters pcl_grasp_core yaml-cpp)
+# The source tree's models, the last place defaultConfigPath() looks (after an install's).
+target_compile_definitions(pcl_grasp_pipeline PRIVATE
+  PCL_GRASP_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
