@@ -2,6 +2,8 @@
 
 #include "grasp_geometry.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
@@ -32,6 +34,10 @@ BottleGrasp::BottleGrasp(const Parameters& parameters) : parameters_(parameters)
     throw ParameterError("BottleGrasp: max_depth_fraction (" +
                          grasp_detail::text(parameters.max_depth_fraction) +
                          ") must lie in (0, 1]");
+  for (const float yaw : parameters.alternative_yaws_deg)
+    if (!(std::isfinite(yaw) && std::abs(yaw) < 180.f && yaw != 0.f))
+      throw ParameterError("BottleGrasp: alternative_yaws_deg holds " + grasp_detail::text(yaw) +
+                           "; each must be finite, non-zero and within (-180, 180)");
   if (!(parameters.view_clearance >= 0.f && std::isfinite(parameters.view_clearance)))
     throw ParameterError("BottleGrasp: view_clearance (" +
                          grasp_detail::text(parameters.view_clearance) +
@@ -64,6 +70,21 @@ minorHorizontalAxis(const std::vector<Eigen::Vector3f>& points)
 
 Grasp
 BottleGrasp::estimate(const GraspRequest& request)
+{
+  return estimateAt(request, {0.f}).front();
+}
+
+std::vector<Grasp>
+BottleGrasp::candidates(const GraspRequest& request)
+{
+  std::vector<float> yaws_deg{0.f};
+  yaws_deg.insert(yaws_deg.end(), parameters_.alternative_yaws_deg.begin(),
+                  parameters_.alternative_yaws_deg.end());
+  return estimateAt(request, yaws_deg);
+}
+
+std::vector<Grasp>
+BottleGrasp::estimateAt(const GraspRequest& request, const std::vector<float>& yaws_deg)
 {
   using namespace grasp_detail;
   const std::string estimator = name();
@@ -123,24 +144,39 @@ BottleGrasp::estimate(const GraspRequest& request)
       approach = across.dot(approach) >= 0.f ? across : Eigen::Vector3f(-across);
     }
   }
-  grasp.frame = horizontalFrame(approach);
-
-  const auto [lo, hi] = extentAlong(slab, grasp.closing());
-  grasp.width = hi - lo;
-  if (body) {
-    const auto [near, far] = extentAlong(slab, grasp.approach());
-    const float depth = std::min(std::max(0.5f * (far - near), 0.5f * grasp.width),
-                                 parameters_.max_depth_fraction * request.gripper.finger_depth);
-    grasp.position += (0.5f * (lo + hi) - grasp.position.dot(grasp.closing())) * grasp.closing();
-    grasp.position += (near + depth - grasp.position.dot(grasp.approach())) * grasp.approach();
+  const Eigen::Vector3f start = grasp.position;
+  std::vector<Grasp> grasps;
+  for (const float yaw_deg : yaws_deg) {
+    Grasp candidate = grasp;
+    candidate.position = start;
+    const float yaw = yaw_deg * static_cast<float>(M_PI / 180.0);
+    candidate.frame = horizontalFrame(
+        yaw_deg == 0.f ? approach
+                       : Eigen::Vector3f(Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()) * approach));
+    if (yaw_deg != 0.f)
+      candidate.warnings.push_back(estimator + ": approached " + text(yaw_deg) +
+                                   " deg about the vertical from the first choice");
+    const auto [lo, hi] = extentAlong(slab, candidate.closing());
+    candidate.width = hi - lo;
+    if (body) {
+      const auto [near, far] = extentAlong(slab, candidate.approach());
+      const float depth = std::min(std::max(0.5f * (far - near), 0.5f * candidate.width),
+                                   parameters_.max_depth_fraction * request.gripper.finger_depth);
+      candidate.position +=
+          (0.5f * (lo + hi) - candidate.position.dot(candidate.closing())) * candidate.closing();
+      candidate.position +=
+          (near + depth - candidate.position.dot(candidate.approach())) * candidate.approach();
+    }
+    candidate.score = 1.f;
+    checkOpening(candidate, request.gripper, "the object");
+    if (!candidate.feasible)
+      candidate.score = 0.f;
+    else if (body && from_sensor)
+      candidate.width =
+          std::min(candidate.width + parameters_.view_clearance, request.gripper.max_opening);
+    grasps.push_back(std::move(candidate));
   }
-  grasp.score = 1.f;
-  checkOpening(grasp, request.gripper, "the object");
-  if (!grasp.feasible)
-    grasp.score = 0.f;
-  else if (body && from_sensor)
-    grasp.width = std::min(grasp.width + parameters_.view_clearance, request.gripper.max_opening);
-  return grasp;
+  return grasps;
 }
 
 }  // namespace pcl_grasp

@@ -53,6 +53,14 @@ GraspPlanner::plan(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& aligned_cloud
                    const std::string& object_class,
                    const std::optional<Eigen::Vector3f>& sensor_origin)
 {
+  return plan(aligned_cloud, object_class, sensor_origin, GraspScene{});
+}
+
+Grasp
+GraspPlanner::plan(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& aligned_cloud,
+                   const std::string& object_class,
+                   const std::optional<Eigen::Vector3f>& sensor_origin, const GraspScene& scene)
+{
   if (!aligned_cloud)
     throw InputError("GraspPlanner: no input cloud");
   auto found = estimators_.find(object_class);
@@ -65,40 +73,70 @@ GraspPlanner::plan(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& aligned_cloud
 
   GraspRequest request{aligned_cloud, object_class, plan_.gripper, sensor_origin};
   std::vector<std::string> warnings, errors;
-  std::optional<Grasp> first_infeasible;
+  std::optional<Grasp> first_infeasible, first_colliding;
   for (std::size_t i = 0; i < estimators.size(); ++i) {
     const std::string strategy = estimators[i]->name();
     const std::string next =
         i + 1 < estimators.size() ? "; fell back to " + estimators[i + 1]->name() : "";
-    Grasp grasp;
+    std::vector<Grasp> candidates;
     try {
-      grasp = estimators[i]->estimate(request);
+      // Without a scene nothing can reject the first grasp: its alternatives are not needed.
+      if (scene.check)
+        candidates = estimators[i]->candidates(request);
+      else
+        candidates.push_back(estimators[i]->estimate(request));
     }
     catch (const InputError& error) {
       errors.push_back(reason(strategy, error.what()));
       warnings.push_back(errors.back() + next);
       continue;
     }
-    grasp.object_class = object_class;
-    if (grasp.strategy.empty())
-      grasp.strategy = strategy;
-    if (grasp.feasible) {
+    std::vector<std::string> rejected;
+    for (Grasp& grasp : candidates) {
+      grasp.object_class = object_class;
+      if (grasp.strategy.empty())
+        grasp.strategy = strategy;
+      if (!grasp.feasible) {
+        if (&grasp != &candidates.front())
+          continue;  // an alternative the strategy itself rules out
+        std::vector<std::string> why;
+        for (const auto& warning : grasp.warnings)
+          why.push_back(reason(strategy, warning).substr(strategy.size() + 2));
+        warnings.push_back(strategy + ": " + (why.empty() ? "infeasible" : joined(why, "; ")) +
+                           next);
+        if (!first_infeasible) {
+          first_infeasible = std::move(grasp);
+          first_infeasible->warnings.clear();
+        }
+        break;
+      }
+      if (scene.check) {
+        const SceneCollision collision =
+            scene.check->check(grasp, scene.to_scene, scene.ignore_owner);
+        if (collision.collides) {
+          rejected.push_back(collision.describe());
+          if (!first_colliding) {
+            first_colliding = grasp;
+            first_colliding->warnings.clear();
+          }
+          continue;
+        }
+      }
+      for (const auto& why : rejected)
+        warnings.push_back(strategy + ": scene: " + why + "; tried its next candidate");
       grasp.warnings.insert(grasp.warnings.begin(), warnings.begin(), warnings.end());
       return grasp;
     }
-    std::vector<std::string> why;
-    for (const auto& warning : grasp.warnings)
-      why.push_back(reason(strategy, warning).substr(strategy.size() + 2));
-    warnings.push_back(strategy + ": " + (why.empty() ? "infeasible" : joined(why, "; ")) + next);
-    if (!first_infeasible) {
-      first_infeasible = std::move(grasp);
-      first_infeasible->warnings.clear();
-    }
+    if (!rejected.empty())
+      warnings.push_back(strategy + ": scene: every candidate collides (" +
+                         joined(rejected, "; ") + ")" + next);
   }
-  if (first_infeasible) {
-    first_infeasible->feasible = false;
-    first_infeasible->warnings = warnings;
-    return *first_infeasible;
+  // A grasp that meets the scene is worse than one its strategy doubts: it cannot be executed.
+  std::optional<Grasp>& fallback = first_infeasible ? first_infeasible : first_colliding;
+  if (fallback) {
+    fallback->feasible = false;
+    fallback->warnings = warnings;
+    return *fallback;
   }
   throw InputError("GraspPlanner: no strategy for class \"" + object_class +
                    "\" found a grasp: " + joined(errors, "; "));

@@ -38,7 +38,8 @@ struct GraspQuality::MeshData
 
 namespace
 {
-constexpr const char* kCheckNames[] = {"collision", "contact", "width", "antipodal", "stability"};
+constexpr const char* kCheckNames[] = {"collision", "contact", "width", "antipodal", "stability",
+                                       "scene"};
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 using grasp_detail::text;
@@ -372,6 +373,30 @@ GraspQuality::setMesh(const TriangleMesh& mesh)
   mesh_ = std::move(data);
 }
 
+void
+GraspQuality::setScene(const SceneCollisionCheck::ConstPtr& scene, std::optional<int> ignore_owner)
+{
+  scene_ = scene;
+  scene_ignore_owner_ = ignore_owner;
+}
+
+GraspCheck
+GraspQuality::checkScene(const Grasp& grasp) const
+{
+  if (!scene_)
+    throw InputError(std::string(getClassName()) + ": no scene set (call setScene first)");
+  const SceneCollision collision =
+      scene_->check(grasp, Eigen::Isometry3f::Identity(), scene_ignore_owner_);
+  GraspCheck check;
+  check.name = "scene";
+  check.passed = !collision.collides;
+  check.unit = collision.plane || !collision.collides ? "m" : "points";
+  check.value = collision.plane ? collision.depth : static_cast<double>(collision.points);
+  if (collision.collides)
+    check.detail = collision.describe();
+  return check;
+}
+
 Eigen::Vector3f
 GraspQuality::getCentreOfMass() const
 {
@@ -617,6 +642,10 @@ GraspQuality::evaluate(const Grasp& grasp) const
   for (GraspCheck& check : verdict.checks)
     check.value = finiteOrZero(check.value);
   verdict.success = collision.passed && contact.passed && width.passed && antipodal.passed;
+  if (scene_) {
+    verdict.checks.push_back(checkScene(grasp));
+    verdict.success = verdict.success && verdict.checks.back().passed;
+  }
   return verdict;
 }
 

@@ -201,3 +201,85 @@ TEST(GraspPlanner, RotatedAndTranslatedInputGivesTheSameGraspMoved)
     EXPECT_TRUE(pcl_grasp_test::isRotation(actual.frame));
   }
 }
+
+namespace
+{
+/** Obstacle points filling a box (a neighbour standing in the way), in the aligned frame. */
+pcl::PointCloud<pcl::PointXYZ>::Ptr
+blockOfPoints(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, float step = 0.005f)
+{
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (float x = lo.x(); x <= hi.x(); x += step)
+    for (float y = lo.y(); y <= hi.y(); y += step)
+      for (float z = lo.z(); z <= hi.z(); z += step)
+        cloud->push_back(pcl::PointXYZ(x, y, z));
+  return cloud;
+}
+}  // namespace
+
+TEST(GraspPlanner, SceneRejectsACollidingGraspAndTakesTheNextCandidate)
+{
+  const auto bottle = alignedSample(pcl_grasp::synthetic::makeObject("bottle"));
+  const Eigen::Vector3f sensor(-1.f, 0.f, 0.5f);  // the first choice approaches along +X
+  GraspPlanner planner;
+  const Grasp free = planner.plan(bottle.cloud, "bottle", sensor);
+  ASSERT_TRUE(free.feasible);
+  ASSERT_LT(angleDeg(free.approach(), Eigen::Vector3f::UnitX()), 1.0);
+
+  // A neighbour right behind the palm of the first choice (on the sensor's side).
+  auto check = std::make_shared<pcl_grasp::SceneCollisionCheck>();
+  check->setObstacles(blockOfPoints({-0.16f, -0.03f, 0.f}, {-0.12f, 0.03f, 0.2f}));
+  ASSERT_TRUE(check->check(free).collides);
+  pcl_grasp::GraspScene scene;
+  scene.check = check;
+  const Grasp around = planner.plan(bottle.cloud, "bottle", sensor, scene);
+  EXPECT_TRUE(around.feasible);
+  EXPECT_EQ(around.strategy, "bottle_side");
+  EXPECT_FALSE(check->check(around).collides);
+  // The first choice and both 30-degree turns meet the neighbour; the palm of the 60-degree turn
+  // passes beside it.
+  EXPECT_NEAR(angleDeg(around.approach(), free.approach()), 60.0, 0.5);
+  ASSERT_EQ(around.warnings.size(), 4u);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_TRUE(startsWith(around.warnings[k], "bottle_side: scene: the palm meets"))
+        << around.warnings[k];
+  EXPECT_EQ(around.warnings[3], "bottle_side: approached 60 deg about the vertical from the first "
+                                "choice");
+}
+
+TEST(GraspPlanner, SceneWhereEveryCandidateCollidesGivesAnInfeasibleGrasp)
+{
+  const auto bottle = alignedSample(pcl_grasp::synthetic::makeObject("bottle"));
+  auto check = std::make_shared<pcl_grasp::SceneCollisionCheck>();
+  // The table plane above the grasp height: nothing clears it.
+  check->setSupportPlane(Eigen::Vector4f(0.f, 0.f, 1.f, -0.3f));
+  pcl_grasp::GraspScene scene;
+  scene.check = check;
+  GraspPlanner planner;
+  const Grasp grasp = planner.plan(bottle.cloud, "bottle", Eigen::Vector3f(-1.f, 0.f, 0.5f), scene);
+  EXPECT_FALSE(grasp.feasible);
+  ASSERT_EQ(grasp.warnings.size(), 1u);
+  EXPECT_TRUE(startsWith(grasp.warnings[0], "bottle_side: scene: every candidate collides ("))
+      << grasp.warnings[0];
+}
+
+TEST(GraspPlanner, SceneToSceneAndIgnoredOwnerApply)
+{
+  const auto bottle = alignedSample(pcl_grasp::synthetic::makeObject("bottle"));
+  const Eigen::Vector3f sensor(-1.f, 0.f, 0.5f);
+  GraspPlanner planner;
+  const Grasp free = planner.plan(bottle.cloud, "bottle", sensor);
+  // The same neighbour, but in a scene frame shifted by 1 m along X, owned by object 7.
+  auto block = blockOfPoints({0.84f, -0.03f, 0.f}, {0.88f, 0.03f, 0.2f});
+  auto check = std::make_shared<pcl_grasp::SceneCollisionCheck>();
+  check->setObstacles(block, std::vector<int>(block->size(), 7));
+  pcl_grasp::GraspScene scene;
+  scene.check = check;
+  scene.to_scene.translation() = Eigen::Vector3f(1.f, 0.f, 0.f);
+  EXPECT_FALSE(planner.plan(bottle.cloud, "bottle", sensor, scene).approach().isApprox(
+      free.approach(), 1e-4f));
+  scene.ignore_owner = 7;
+  const Grasp ignored = planner.plan(bottle.cloud, "bottle", sensor, scene);
+  EXPECT_TRUE(ignored.approach().isApprox(free.approach(), 1e-6f));
+  EXPECT_TRUE(ignored.warnings.empty());
+}

@@ -669,3 +669,37 @@ TEST(GraspQualityGeometry, RayParityTellsInsideFromOutside)
   EXPECT_EQ(crossings(centre - 0.2 * direction), 2);  // enters and leaves
   EXPECT_EQ(crossings(centre + 0.2 * direction), 0);
 }
+
+TEST(GraspQuality, SceneCheckJoinsTheVerdictWhenASceneIsSet)
+{
+  GraspQuality q = quality(can());
+  const Grasp grasp = canSideGrasp();
+  const GraspVerdict alone = q.evaluate(grasp);
+  ASSERT_EQ(alone.checks.size(), 5u);
+  ASSERT_TRUE(alone.success);
+  EXPECT_THROW(q.checkScene(grasp), pcl_grasp::InputError);
+
+  // A neighbour's points in the palm's sweep, 12 cm behind the gripping point.
+  auto points = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (int i = 0; i < 5; ++i)
+    points->push_back(pcl::PointXYZ(-0.12f, 0.01f * i, 0.5f * kCanHeight));
+  auto scene = std::make_shared<pcl_grasp::SceneCollisionCheck>();
+  scene->setGripper(longFingers());
+  scene->setObstacles(points, std::vector<int>(points->size(), 2));
+  q.setScene(scene);
+  const GraspVerdict verdict = q.evaluate(grasp);
+  ASSERT_EQ(verdict.checks.size(), 6u);
+  EXPECT_FALSE(verdict.success);
+  const auto& check = verdict.check("scene");
+  EXPECT_FALSE(check.passed);
+  EXPECT_EQ(check.unit, "points");
+  EXPECT_EQ(check.value, 5.0);
+  EXPECT_EQ(check.detail, "the palm meets 5 points of object 2");
+  EXPECT_EQ(verdict.failedChecks(), std::vector<std::string>{"scene"});
+
+  q.setScene(scene, 2);  // the points are the grasped object's own
+  EXPECT_TRUE(q.evaluate(grasp).success);
+  EXPECT_TRUE(q.checkScene(grasp).passed);
+  q.setScene(nullptr);
+  EXPECT_EQ(q.evaluate(grasp).checks.size(), 5u);
+}

@@ -2,7 +2,7 @@
 #include "test_support.h"
 
 #include <pcl_grasp/core/errors.h>
-#include <pcl_grasp/render/gripper_shape.h>
+#include <pcl_grasp/grasping/gripper_shape.h>
 #include <pcl_grasp/render/object_figure.h>
 
 #include <opencv2/imgcodecs.hpp>

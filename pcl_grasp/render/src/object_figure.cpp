@@ -1,5 +1,5 @@
 #include <pcl_grasp/core/errors.h>
-#include <pcl_grasp/render/gripper_shape.h>
+#include <pcl_grasp/grasping/gripper_shape.h>
 #include <pcl_grasp/render/object_figure.h>
 #include <pcl_grasp/render/scene_painter.h>
 

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace pcl_grasp
 {
@@ -81,6 +82,11 @@ public:
      * width it measures is a lower bound (a glass widening just above the grasp, hidden from a
      * camera above the table); the handle strategies' bar_clearance does the same. */
     float view_clearance = 0.01f;
+    /** candidates(): after the grasp estimate() gives, the same grasp with its approach turned by
+     * these angles about the vertical (degrees, each finite, non-zero, within (-180, 180)), in
+     * order, for a planner whose first choice meets a neighbour or the table. The default stays
+     * within 60 degrees of the first choice: from the sensor's side, the body's width is seen. */
+    std::vector<float> alternative_yaws_deg = {30.f, -30.f, 60.f, -60.f};
   };
 
   /** The paper's rule as written: Placement::centroid, the other fields at their defaults. */
@@ -106,6 +112,13 @@ public:
   Grasp
   estimate(const GraspRequest& request) override;
 
+  /** estimate()'s grasp, then one per alternative_yaws_deg (the approach turned about the
+   * vertical through the body, the width and the gripping point measured again along it); a
+   * turned approach adds the warning "bottle_side: approached <a> deg about the vertical from the
+   * first choice". */
+  std::vector<Grasp>
+  candidates(const GraspRequest& request) override;
+
   const Parameters&
   getParameters() const
   {
@@ -113,6 +126,9 @@ public:
   }
 
 private:
+  std::vector<Grasp>
+  estimateAt(const GraspRequest& request, const std::vector<float>& yaws_deg);
+
   Parameters parameters_;
 };
 

@@ -44,6 +44,15 @@ public:
 
   virtual Grasp
   estimate(const GraspRequest& request) = 0;
+
+  /** The grasps to try in turn when the scene rejects the one before (GraspPlanner with a
+   * GraspScene): the first is estimate()'s, the others alternatives of the same strategy (another
+   * side of the object). The default is estimate()'s grasp alone. Throws as estimate(). */
+  virtual std::vector<Grasp>
+  candidates(const GraspRequest& request)
+  {
+    return {estimate(request)};
+  }
 };
 
 using GraspEstimatorFactory = std::function<GraspEstimator::Ptr()>;

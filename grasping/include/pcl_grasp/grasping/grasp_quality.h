@@ -3,6 +3,7 @@
 #include <pcl_grasp/core/triangle_mesh.h>
 #include <pcl_grasp/grasping/grasp.h>
 #include <pcl_grasp/grasping/gripper_model.h>
+#include <pcl_grasp/grasping/scene_collision_check.h>
 
 #include <Eigen/Core>
 
@@ -17,12 +18,12 @@ namespace pcl_grasp
  * Reported-only checks (stability) always have passed = true. */
 struct GraspCheck
 {
-  std::string name;  ///< "collision", "contact", "width", "antipodal" or "stability"
+  std::string name;  ///< "collision", "contact", "width", "antipodal", "stability" or "scene"
   bool passed = false;
   /** The measured quantity, in unit (e.g. penetration depth, contact offset, width, the worse
    * contact's angle to the closing direction, distance to the centre of mass). */
   double value = 0.0;
-  std::string unit;  ///< "m" or "deg"
+  std::string unit;  ///< "m", "deg" or "points"
   /** One short sentence saying why it failed (empty when it passed). */
   std::string detail;
 };
@@ -30,9 +31,10 @@ struct GraspCheck
 /** What GraspQuality found for one grasp. */
 struct GraspVerdict
 {
-  /** Always the five checks, in the order collision, contact, width, antipodal, stability. */
+  /** The five checks, in the order collision, contact, width, antipodal, stability, and a sixth,
+   * scene, when GraspQuality has a scene (setScene). */
   std::vector<GraspCheck> checks;
-  /** collision, contact, width and antipodal all passed. */
+  /** collision, contact, width and antipodal (and scene, when checked) all passed. */
   bool success = false;
   /** Where each finger's closing path first meets the mesh, and the mesh's outward normal there
    * (index 0: the finger on the -closing side, which moves along +closing). Meaningful only where
@@ -86,6 +88,10 @@ struct GraspVerdict
  *   missing. The normal is the mean of the normals of the triangles through the contact, each
  *   turned to face its finger (the mesh's winding is not trusted) and weighted by |n . closing|:
  *   a tessellated curved surface gives its smooth normal, a face edge-on adds nothing.
+ * - scene (only with setScene): the gripper swept from the pre-grasp pose (SceneCollisionCheck,
+ *   with this gripper) meets neither the support plane nor the obstacle points of another object
+ *   or of the clutter. value: how far the part reaches below the plane (m), or how many obstacle
+ *   points it holds (unit "points"); detail: SceneCollision::describe().
  * - stability (reported only): the distance of the closing line through the contacts (through
  *   the gripping point when a contact is missing) from the mesh's centre of mass (volume centroid
  *   for a closed, consistently wound mesh of non-zero volume, area centroid otherwise). value: m.
@@ -153,6 +159,22 @@ public:
   void
   setMesh(const TriangleMesh& mesh);
 
+  /** The scene around the object, for the scene check: the check (its own gripper and sweep
+   * parameters are used) and the owner whose points are the object itself. A null check removes
+   * the scene check. */
+  void
+  setScene(const SceneCollisionCheck::ConstPtr& scene, std::optional<int> ignore_owner = {});
+  const SceneCollisionCheck::ConstPtr&
+  getScene() const
+  {
+    return scene_;
+  }
+
+  /** The scene check alone (no mesh needed): InputError if no scene is set or the grasp is not
+   * finite. */
+  GraspCheck
+  checkScene(const Grasp& grasp) const;
+
   /** The mesh's centre of mass (see stability). InputError if no mesh is set. */
   Eigen::Vector3f
   getCentreOfMass() const;
@@ -175,6 +197,8 @@ private:
   Parameters parameters_;
   GripperModel gripper_;
   std::shared_ptr<const MeshData> mesh_;
+  SceneCollisionCheck::ConstPtr scene_;
+  std::optional<int> scene_ignore_owner_;
 };
 
 }  // namespace pcl_grasp

@@ -3,7 +3,7 @@
 #include <pcl_grasp/render/camera.h>
 #include <pcl_grasp/render/canvas.h>
 #include <pcl_grasp/render/colour.h>
-#include <pcl_grasp/render/oriented_box.h>
+#include <pcl_grasp/core/oriented_box.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
