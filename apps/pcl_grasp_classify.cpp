@@ -6,6 +6,7 @@
 #include "json.h"
 #include "progress_bar.h"
 #include "read_limits_options.h"
+#include "sensor_origin_options.h"
 
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/io/dataset_manifest.h>
@@ -13,6 +14,7 @@
 #include <pcl_grasp/io/object_loader.h>
 #include <pcl_grasp/pipeline/pipeline.h>
 #include <pcl_grasp/pipeline/pipeline_config.h>
+#include <pcl_grasp/pipeline/result_json.h>
 
 #include <pcl/point_types.h>
 
@@ -35,8 +37,6 @@ namespace fs = std::filesystem;
 namespace po = boost::program_options;
 using pcl_grasp::ParameterError;
 using pcl_grasp_apps::expandInputs;
-using pcl_grasp_apps::jsonArray;
-using pcl_grasp_apps::jsonNumber;
 using pcl_grasp_apps::jsonString;
 
 constexpr const char* kApp = "pcl_grasp_classify";
@@ -52,51 +52,6 @@ struct Job
   std::string expected;                           ///< the manifest's label, if any
 };
 
-
-std::string
-vectorJson(const Eigen::Vector3f& v)
-{
-  return "[" + jsonNumber(v.x()) + "," + jsonNumber(v.y()) + "," + jsonNumber(v.z()) + "]";
-}
-
-std::string
-resultJson(const Job& job, const pcl_grasp::PipelineResult& result)
-{
-  std::string out = "{\"file\":" + jsonString(job.name);
-  if (!job.expected.empty())
-    out += ",\"expected\":" + jsonString(job.expected);
-  out += ",\"class\":" + jsonString(result.label) +
-                    ",\"rejected\":" + (result.rejected ? "true" : "false") + ",\"margins\":{";
-  for (std::size_t i = 0; i < result.classes.size(); ++i)
-    out += (i ? "," : "") + jsonString(result.classes[i]) + ":" + jsonNumber(result.margins[i]);
-  out += "}";
-  if (!result.probabilities.empty()) {
-    out += ",\"probabilities\":{";
-    for (std::size_t i = 0; i < result.classes.size(); ++i)
-      out += (i ? "," : "") + jsonString(result.classes[i]) + ":" +
-             jsonNumber(result.probabilities[i]);
-    out += "}";
-  }
-  out += ",\"grasp\":";
-  if (result.has_grasp) {
-    const auto& g = result.grasp;
-    out += "{\"position\":" + vectorJson(g.position) + ",\"approach\":" + vectorJson(g.approach()) +
-           ",\"closing\":" + vectorJson(g.closing()) + ",\"width\":" + jsonNumber(g.width) +
-           ",\"score\":" + jsonNumber(g.score) + ",\"strategy\":" + jsonString(g.strategy) +
-           ",\"feasible\":" + (g.feasible ? "true" : "false") + "}";
-  }
-  else
-    out += "null";
-  out += ",\"timings_ms\":{";
-  for (std::size_t i = 0; i < result.timings_ms.size(); ++i)
-    out += (i ? "," : "") + jsonString(result.timings_ms[i].first) + ":" +
-           jsonNumber(result.timings_ms[i].second, 4);
-  out += "},\"warnings\":" +
-         jsonArray(result.warnings, [](const std::string& w) { return jsonString(w); }) +
-         ",\"points\":{\"input\":" + std::to_string(result.input_points) +
-         ",\"filtered\":" + std::to_string(result.filtered_points) + "}}";
-  return out;
-}
 
 void
 printTableHeader(std::ostream& out)
@@ -146,6 +101,7 @@ run(int argc, char** argv)
 {
   std::vector<std::string> inputs;
   std::string config_path, model, up = "+Z", units = "m", format = "json", manifest;
+  pcl_grasp_apps::SensorOriginOptions sensor_origin_options;
   std::size_t points = 5000;
   bool quiet = false;
   pcl_grasp::io::ReadLimits limits;
@@ -157,12 +113,15 @@ run(int argc, char** argv)
       "object per line:\n"
       "  {\"file\":..,\"class\":\"bottle|plate|mug|unknown\",\"rejected\":..,\"margins\":{..},\n"
       "   \"grasp\":{\"position\":[x,y,z],\"approach\":[..],\"closing\":[..],\"width\":w,\n"
-      "   \"score\":s,\"strategy\":..,\"feasible\":..},\"timings_ms\":{stage:t,..},\n"
+      "   \"score\":s,\"strategy\":..,\"feasible\":..},\"sensor_origin\":[x,y,z],\n"
+      "   \"sensor_origin_source\":\"file|option|none\",\"up\":[x,y,z],\"timings_ms\":{stage:t,..},\n"
       "   \"warnings\":[..],\"points\":{\"input\":n,\"filtered\":m}}\n"
-      "(grasp is null when no strategy could plan one) or {\"file\":..,\"error\":..} for a file\n"
-      "that failed; the others are still processed and the exit status is then 1. Positions are\n"
-      "in the file's frame, in metres. Totals go to stderr, and a progress bar when there are\n"
-      "10 files or more, stderr is a terminal and stdout is not.\n"
+      "(grasp is null when no strategy could plan one; sensor_origin is the camera position the\n"
+      "grasp was planned with, null when unknown) or {\"file\":..,\"error\":..} for a file that\n"
+      "failed; the others are still processed and the exit status is then 1. Positions are in\n"
+      "the file's frame, in metres. The camera position comes from a PCD's VIEWPOINT unless\n"
+      "--sensor-origin or --no-sensor-origin says otherwise. Totals go to stderr, and a progress\n"
+      "bar when there are 10 files or more, stderr is a terminal and stdout is not.\n"
       "Options");
   // clang-format off
   visible.add_options()
@@ -170,7 +129,10 @@ run(int argc, char** argv)
     ("config", po::value(&config_path),
      "pipeline configuration (default: the shipped models/default/pipeline.yaml)")
     ("model", po::value(&model), "model bundle folder (overrides the configuration's model:)")
-    ("up", po::value(&up)->default_value(up), "the file axis that points up: +X -X +Y -Y +Z -Z")
+    ("up", po::value(&up)->default_value(up),
+     "the file's up direction: an axis (+X -X +Y -Y +Z -Z) or a vector x,y,z (normalised), e.g. "
+     "the table normal in a camera's frame")
+
     ("units", po::value(&units)->default_value(units), "file units: m, mm, cm or a factor to m")
     ("points", po::value(&points)->default_value(points), "points sampled from a mesh file")
     ("manifest", po::value(&manifest),
@@ -178,6 +140,7 @@ run(int argc, char** argv)
     ("format", po::value(&format)->default_value(format), "json (one object per line) or table")
     ("quiet,q", po::bool_switch(&quiet), "no progress bar");
   // clang-format on
+  sensor_origin_options.add(visible);
   pcl_grasp_apps::addReadLimitOptions(visible, limits);
   po::variables_map vm;
   if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "input", po::value(&inputs), -1, vm))
@@ -190,6 +153,7 @@ run(int argc, char** argv)
     throw ParameterError("no input files given (see --help)");
   if (!inputs.empty() && !manifest.empty())
     throw ParameterError("--manifest takes no FILE arguments");
+  sensor_origin_options.validate();
 
   pcl_grasp::io::LoadOptions load;
   load.mesh_points = points;
@@ -198,7 +162,7 @@ run(int argc, char** argv)
   pcl_grasp::io::validateLoadOptions(load);
   // The up axis goes to the alignment rather than the loader, so that the grasp comes out in the
   // file's own frame.
-  const Eigen::Vector3f up_axis = pcl_grasp::io::upAxisRotation(up).row(2).transpose();
+  const Eigen::Vector3f up_axis = pcl_grasp::io::parseUpDirection(up);
 
   pcl_grasp::PipelineConfig config =
       pcl_grasp::loadPipelineConfig(config_path.empty() ? pcl_grasp::defaultConfigPath()
@@ -240,12 +204,16 @@ run(int argc, char** argv)
       pipeline.setAlignment(alignment);
       pcl_grasp::io::LoadReport report;
       const auto cloud = pcl_grasp::io::loadObject<pcl::PointXYZ>(job.path, load, &report);
-      pcl_grasp::PipelineResult result = pipeline.run(cloud);
+      const auto sensor = sensor_origin_options.choose(*cloud, job.scale_to_m);
+      pcl_grasp::PipelineResult result = pipeline.run(cloud, sensor.origin);
       if (report.dropped_non_finite > 0)
         result.warnings.insert(result.warnings.begin(),
                                std::to_string(report.dropped_non_finite) +
                                    " points with a NaN or infinite coordinate were dropped");
-      std::cout << (format == "json" ? resultJson(job, result) : tableRow(file, result)) << '\n';
+      const pcl_grasp::ResultJsonContext context{job.name, job.expected, sensor.source};
+      std::cout << (format == "json" ? pcl_grasp::resultJson(result, context)
+                                     : tableRow(file, result))
+                << '\n';
       ++ok;
       ++per_class[result.label];
     }

@@ -3,6 +3,7 @@
 #include "app_main.h"
 #include "json.h"
 #include "progress_bar.h"
+#include "sensor_origin_options.h"
 #include "view_options.h"
 
 #include <pcl_grasp/classifiers/dataset_split.h>
@@ -236,11 +237,15 @@ main(int argc, char** argv)
         "max-per-class", po::value(&max_per_class)->default_value(0),
         "use at most this many objects per label (0: all), for quick runs")(
         "real-segments", po::value(&real_segments_path),
-        "also train on every object and test on these real Kinect segments (their manifest.tsv)")(
+        "also train on every object and test on these real Kinect segments (their manifest.tsv; "
+        "--sensor-origin and --no-sensor-origin apply to their files)")(
         "json", po::value(&json_path), "write every result as JSON to this file")(
         "markdown,o", po::value(&markdown_path), "write the Markdown report here, not to stdout")(
         "quiet,q", po::bool_switch(&quiet), "no progress bars");
     pcl_grasp_apps::addViewOptions(options, view_parameters, preprocessing);
+    // The camera position matters to the signatures that use a viewpoint (VFH).
+    pcl_grasp_apps::SensorOriginOptions sensor_origin;
+    sensor_origin.add(options);
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, options), vm);
     if (vm.count("help")) {
@@ -248,6 +253,7 @@ main(int argc, char** argv)
       return 0;
     }
     po::notify(vm);
+    sensor_origin.validate();
     base.grid = !no_grid;
 
     const auto signature_names = splitList(signatures_text);
@@ -425,10 +431,13 @@ main(int argc, char** argv)
             continue;
           std::string predicted;
           try {
+            const auto cloud = loadRealSegment(segment);
+            const auto camera = sensor_origin.choose(*cloud, 1.0).origin;
+            cloud->sensor_origin_.setZero();
+            if (camera)
+              cloud->sensor_origin_.head<3>() = *camera;
             predicted =
-                svm.predict(signature->compute(
-                              prepareForSignature(*loadRealSegment(segment), preprocessing)))
-                    .label;
+                svm.predict(signature->compute(prepareForSignature(*cloud, preprocessing))).label;
           }
           catch (const InputError& error) {
             predicted = "error";

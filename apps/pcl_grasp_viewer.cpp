@@ -4,6 +4,7 @@
 #include "command_line.h"
 #include "input_files.h"
 #include "read_limits_options.h"
+#include "sensor_origin_options.h"
 
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/grasping/grasp_quality.h>
@@ -59,6 +60,7 @@ struct Runner
   pcl_grasp::io::LoadOptions load;
   pcl_grasp::PipelineConfig config;
   std::optional<pcl_grasp::Pipeline<pcl::PointXYZ>> pipeline;
+  pcl_grasp_apps::SensorOriginOptions sensor_origin;
 
   pcl_grasp::PipelineResult
   run(const Job& job)
@@ -68,7 +70,8 @@ struct Runner
     pcl_grasp::UprightAlignmentParameters alignment = config.alignment;
     alignment.up = job.up;
     pipeline->setAlignment(alignment);
-    return pipeline->run(pcl_grasp::io::loadObject<pcl::PointXYZ>(job.path, options));
+    const auto cloud = pcl_grasp::io::loadObject<pcl::PointXYZ>(job.path, options);
+    return pipeline->run(cloud, sensor_origin.choose(*cloud, job.scale_to_m).origin);
   }
 };
 
@@ -310,7 +313,9 @@ run(int argc, char** argv)
       "are sampled) and draws it in the aligned frame (+Z up): front (along +Y), side (along -X),\n"
       "top and perspective views with the handle points, the fitted cylinder, the plate rule's\n"
       "bucket maxima and the grasp's gripper, and a caption with the class, margins, grasp and\n"
-      "stage times. --check adds the grasp's test against the true mesh (GraspQuality).\n"
+      "stage times, and, when the camera position is known (a PCD's VIEWPOINT, or\n"
+      "--sensor-origin), an arrow from the camera's side. --check adds the grasp's test against\n"
+      "the true mesh (GraspQuality).\n"
       "--sheet: one tile per object (name, predicted class; with --manifest the true class, and\n"
       "a red frame when a bottle/plate/mug was taken for something else).\n"
       "--confusion: the confusion matrix of one experiment of pcl_grasp_eval --json.\n"
@@ -322,7 +327,8 @@ run(int argc, char** argv)
     ("config", po::value(&config_path),
      "pipeline configuration (default: the shipped models/default/pipeline.yaml)")
     ("model", po::value(&model), "model bundle folder (overrides the configuration's model:)")
-    ("up", po::value(&up)->default_value(up), "the file axis that points up: +X -X +Y -Y +Z -Z")
+    ("up", po::value(&up)->default_value(up),
+     "the file's up direction: an axis (+X -X +Y -Y +Z -Z) or a vector x,y,z (normalised)")
     ("units", po::value(&units)->default_value(units), "file units: m, mm, cm or a factor to m")
     ("points", po::value(&points)->default_value(points), "points sampled from a mesh file")
     ("result", po::value(&result),
@@ -356,6 +362,8 @@ run(int argc, char** argv)
     ("no-timings", po::bool_switch(&no_timings),
      "leave the stage times out of the caption (for images that must not change between runs)");
   // clang-format on
+  Runner runner;
+  runner.sensor_origin.add(visible);
   pcl_grasp_apps::addReadLimitOptions(visible, limits);
   po::variables_map vm;
   if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "input", po::value(&inputs), -1, vm))
@@ -396,7 +404,7 @@ run(int argc, char** argv)
   if (points == 0 || points > kMaxPoints)
     throw ParameterError("--points must be in [1, " + std::to_string(kMaxPoints) + "]");
 
-  Runner runner;
+  runner.sensor_origin.validate();
   runner.load.mesh_points = points;
   runner.load.limits = limits;
   runner.load.scale_to_m = pcl_grasp::io::parseUnitScale(units);
@@ -407,7 +415,7 @@ run(int argc, char** argv)
     runner.config.model_folder = fs::absolute(model).lexically_normal().string();
   // As pcl_grasp_classify: the up axis goes to the alignment, so that the file's frame is kept.
   if (!vm["up"].defaulted())
-    runner.config.alignment.up = pcl_grasp::io::upAxisRotation(up).row(2).transpose();
+    runner.config.alignment.up = pcl_grasp::io::parseUpDirection(up);
   runner.pipeline.emplace(runner.config);
 
   if (sheet)

@@ -62,8 +62,17 @@ loadRealSegment(const RealSegmentEntry& entry)
   if (entry.n_points > 0 && cloud->size() != entry.n_points)
     throw InputError(entry.path + ": has " + std::to_string(cloud->size()) +
                      " points, the manifest says " + std::to_string(entry.n_points));
-  const Eigen::Vector3f& c = entry.camera_in_table_frame;
-  cloud->sensor_origin_ = Eigen::Vector4f(c.x(), c.y(), c.z(), 0.f);
+  // The file's VIEWPOINT is the camera pose; the manifest's column repeats its position to 0.1 mm.
+  const Eigen::Vector3f in_file = cloud->sensor_origin_.head<3>();
+  const Eigen::Vector3f& in_manifest = entry.camera_in_table_frame;
+  if (in_file.isZero(0.f))
+    cloud->sensor_origin_ = Eigen::Vector4f(in_manifest.x(), in_manifest.y(), in_manifest.z(), 0.f);
+  else if (!in_manifest.isZero(0.f) && (in_file - in_manifest).norm() > 1e-3f)
+    throw InputError(entry.path + ": its VIEWPOINT puts the camera at (" +
+                     std::to_string(in_file.x()) + ", " + std::to_string(in_file.y()) + ", " +
+                     std::to_string(in_file.z()) + "), the manifest's camera_in_table_frame at (" +
+                     std::to_string(in_manifest.x()) + ", " + std::to_string(in_manifest.y()) +
+                     ", " + std::to_string(in_manifest.z()) + ")");
   return cloud;
 }
 

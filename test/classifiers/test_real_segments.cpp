@@ -113,6 +113,32 @@ TEST(RealSegment, LoadsPointsWithTheCameraAsSensorOrigin)
   EXPECT_FLOAT_EQ(cloud->sensor_origin_.z(), 0.5939f);
 }
 
+TEST(RealSegment, TheFilesViewpointIsTheCameraAndMustAgreeWithTheManifest)
+{
+  TempDir dir;
+  const std::string head =
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+      "WIDTH 1\nHEIGHT 1\n";
+  const std::string tail = "\nPOINTS 1\nDATA ascii\n0.01 0 0\n";
+  // Within the manifest's 0.1 mm rounding: the file's position, to the float.
+  writeFile(dir.file("a_obj2.pcd"), head + "VIEWPOINT -0.505445 0 0.593876 1 0 0 0" + tail);
+  writeFile(dir.file("b_obj2.pcd"), head + "VIEWPOINT -0.4 0 0.593876 1 0 0 0" + tail);
+  writeFile(dir.file("manifest.tsv"),
+            kHeader + row("a_obj2.pcd", "bottle", "0", "1") + row("b_obj2.pcd", "bottle", "0", "1"));
+  const auto rows = pcl_grasp::readRealSegmentManifest(dir.file("manifest.tsv"));
+  ASSERT_EQ(rows.size(), 2u);
+  const auto cloud = pcl_grasp::loadRealSegment(rows[0]);
+  EXPECT_EQ(cloud->sensor_origin_.x(), -0.505445f);
+  EXPECT_EQ(cloud->sensor_origin_.z(), 0.593876f);
+  try {
+    pcl_grasp::loadRealSegment(rows[1]);
+    FAIL() << "no InputError";
+  }
+  catch (const pcl_grasp::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("its VIEWPOINT puts the camera at"), std::string::npos);
+  }
+}
+
 TEST(RealSegment, PointCountDifferentFromTheManifestIsAnInputError)
 {
   TempDir dir;

@@ -90,6 +90,35 @@ TEST(LoadOptions, RejectsMatricesThatAreNotProperRotations)
   EXPECT_PARAMETER_ERROR(io::parseRotation("1,0.01,0,0,1,0,0,0,1"), "not a rotation");
 }
 
+TEST(LoadOptions, ParsesThreeFiniteNumbersAsAVector)
+{
+  const Eigen::Vector3f v = io::parseVector3(" -0.5, 0.25 ,1e-3", "--sensor-origin");
+  EXPECT_EQ(v, Eigen::Vector3f(-0.5f, 0.25f, 0.001f));
+  EXPECT_PARAMETER_ERROR(io::parseVector3("1,2", "--sensor-origin"),
+                         "--sensor-origin '1,2': expected 3 comma-separated numbers, found 2");
+  EXPECT_PARAMETER_ERROR(io::parseVector3("1,2,3,4", "--sensor-origin"), "found 4");
+  EXPECT_PARAMETER_ERROR(io::parseVector3("1,inf,3", "--sensor-origin"),
+                         "entry 1 'inf' is not a finite number");
+  EXPECT_PARAMETER_ERROR(io::parseVector3("1,,3", "--sensor-origin"), "entry 1 ''");
+  EXPECT_PARAMETER_ERROR(io::parseVector3("1e39,0,0", "--sensor-origin"), "range of a float");
+}
+
+TEST(LoadOptions, UpDirectionIsAnAxisNameOrANormalisedVector)
+{
+  EXPECT_EQ(io::parseUpDirection("+Y"), Eigen::Vector3f::UnitY());
+  EXPECT_EQ(io::parseUpDirection("-z"), -Eigen::Vector3f::UnitZ());
+  // The up_normal_camera of a real segment: already unit, kept (to float rounding).
+  const Eigen::Vector3f camera_up = io::parseUpDirection("0.002,-0.824,-0.566");
+  const Eigen::Vector3d expected = Eigen::Vector3d(0.002, -0.824, -0.566).normalized();
+  EXPECT_NEAR(camera_up.x(), expected.x(), 1e-7);
+  EXPECT_NEAR(camera_up.y(), expected.y(), 1e-7);
+  EXPECT_NEAR(camera_up.z(), expected.z(), 1e-7);
+  EXPECT_EQ(io::parseUpDirection("0,0,5"), Eigen::Vector3f::UnitZ());
+  EXPECT_PARAMETER_ERROR(io::parseUpDirection("0,0,0"), "up direction '0,0,0': has no length");
+  EXPECT_PARAMETER_ERROR(io::parseUpDirection("0,nan,1"), "is not a finite number");
+  EXPECT_PARAMETER_ERROR(io::parseUpDirection("up"), "up axis 'up'");
+}
+
 TEST(LoadOptions, ValidatesEachField)
 {
   io::LoadOptions options;

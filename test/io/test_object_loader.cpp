@@ -150,6 +150,43 @@ TEST(ObjectLoader, ReturnsAPointFileAsItsTransformedPointsAndNormals)
   }
 }
 
+TEST(ObjectLoader, MapsAPcdViewpointToTheCloudsSensorPoseAsItMapsThePoints)
+{
+  TempDir dir;
+  pcl::PointCloud<pcl::PointXYZ> file;
+  file.push_back(pcl::PointXYZ(1.f, 2.f, 3.f));
+  file.sensor_origin_ = Eigen::Vector4f(100.f, -200.f, 400.f, 0.f);  // millimetres, +Y up
+  file.sensor_orientation_ = Eigen::Quaternionf(Eigen::AngleAxisf(0.5f, Eigen::Vector3f::UnitY()));
+  const std::string path = dir.file("view.pcd");
+  pcl::io::savePCDFileBinary(path, file);
+  io::LoadOptions options;
+  options.scale_to_m = 0.001;
+  options.rotation = io::upAxisRotation("+Y");
+  const auto cloud = io::loadObject<pcl::PointXYZ>(path, options);
+  // (x, y, z) -> 0.001 * (x, -z, y), the camera with the points.
+  EXPECT_TRUE(cloud->sensor_origin_.isApprox(Eigen::Vector4f(0.1f, -0.4f, -0.2f, 0.f), 1e-6f));
+  const Eigen::Matrix3f expected = options.rotation * file.sensor_orientation_.toRotationMatrix();
+  EXPECT_TRUE(cloud->sensor_orientation_.toRotationMatrix().isApprox(expected, 1e-5f));
+
+  // And back through PCL's own writer and reader: the pose survives as PCL keeps it.
+  const std::string again = dir.file("again.pcd");
+  pcl::io::savePCDFileBinary(again, *cloud);
+  pcl::PointCloud<pcl::PointXYZ> by_pcl;
+  ASSERT_EQ(pcl::io::loadPCDFile(again, by_pcl), 0);
+  EXPECT_TRUE(by_pcl.sensor_origin_.isApprox(cloud->sensor_origin_, 1e-6f));
+  EXPECT_TRUE(by_pcl.sensor_orientation_.coeffs().isApprox(cloud->sensor_orientation_.coeffs(),
+                                                           1e-5f));
+}
+
+TEST(ObjectLoader, LeavesTheSensorPoseAtPclsDefaultForAMesh)
+{
+  TempDir dir;
+  const auto cloud = io::loadObject<pcl::PointXYZ>(writeMillimetreYUpBox(dir));
+  EXPECT_TRUE(cloud->sensor_origin_.isZero(0.f));
+  EXPECT_TRUE(cloud->sensor_orientation_.coeffs().isApprox(
+      Eigen::Quaternionf::Identity().coeffs(), 0.f));
+}
+
 TEST(ObjectLoader, GivesNanNormalsToAPointFileWithoutNormals)
 {
   TempDir dir;

@@ -313,3 +313,75 @@ TEST(PcdReader, EnforcesTheElementLimit)
       io::readPcd(asciiHeader(kXyz, 2, 1, 2) + "0 0 0\n1 1 1\n", "limit.pcd", limits), "limit.pcd",
       "2 points is over ReadLimits::max_elements = 1");
 }
+
+namespace
+{
+/** A camera 0.6 m from the origin, looking at it: PCL's sensor_origin_ and sensor_orientation_. */
+pcl::PointCloud<pcl::PointXYZ>
+cloudSeenFromACamera()
+{
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (int i = 0; i < 4; ++i)
+    cloud.push_back(pcl::PointXYZ(0.125f * i, 0.25f, 0.5f));
+  cloud.sensor_origin_ = Eigen::Vector4f(-0.5f, 0.25f, 0.375f, 0.f);
+  cloud.sensor_orientation_ =
+      Eigen::Quaternionf(Eigen::AngleAxisf(0.7f, Eigen::Vector3f(1.f, -2.f, 0.5f).normalized()));
+  return cloud;
+}
+}  // namespace
+
+TEST(PcdReader, ReadsTheViewpointAsPclDoesFromTheSameBytes)
+{
+  TempDir dir;
+  const auto cloud = cloudSeenFromACamera();
+  for (const auto encoding : {Encoding::ascii, Encoding::binary, Encoding::binary_compressed}) {
+    SCOPED_TRACE(static_cast<int>(encoding));
+    const std::string path = savePcd(dir, cloud, encoding);
+    const Geometry geometry = io::readGeometry(path);
+    ASSERT_TRUE(geometry.viewpoint.has_value());
+    pcl::PointCloud<pcl::PointXYZ> by_pcl;
+    ASSERT_EQ(pcl::io::loadPCDFile(path, by_pcl), 0);
+    // The origin's text is parsed to the same float; the quaternion is normalised here (PCL keeps
+    // its six printed digits as they are), so it agrees to their precision.
+    EXPECT_EQ(geometry.viewpoint->origin, by_pcl.sensor_origin_.head<3>());
+    EXPECT_TRUE(geometry.viewpoint->orientation.coeffs().isApprox(
+        by_pcl.sensor_orientation_.coeffs(), 1e-5f));
+    EXPECT_TRUE(geometry.viewpoint->orientation.coeffs().isApprox(
+        cloud.sensor_orientation_.coeffs(), 1e-5f));
+    EXPECT_NEAR(geometry.viewpoint->orientation.norm(), 1.f, 1e-6f);
+  }
+}
+
+TEST(PcdReader, ReadsPclsDefaultViewpointAsAZeroOrigin)
+{
+  const Geometry geometry = io::readPcd(asciiHeader(kXyz, 1, 1, 1) + "1 2 3\n", "default.pcd");
+  ASSERT_TRUE(geometry.viewpoint.has_value());
+  EXPECT_TRUE(geometry.viewpoint->origin.isZero(0.f));
+  EXPECT_TRUE(geometry.viewpoint->orientation.coeffs().isApprox(
+      Eigen::Quaternionf::Identity().coeffs(), 0.f));
+  const Geometry without = io::readPcd(
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nDATA ascii\n1 2 3\n", "old.pcd");
+  EXPECT_FALSE(without.viewpoint.has_value());
+}
+
+TEST(PcdReader, RejectsAMalformedViewpointNamingItsLine)
+{
+  const std::string head = "# .PCD v0.7\nVERSION 0.7\n" + kXyz + "WIDTH 1\nHEIGHT 1\n";
+  const std::string tail = "\nPOINTS 1\nDATA ascii\n1 2 3\n";
+  // The VIEWPOINT is the header's eighth line.
+  EXPECT_INPUT_ERROR(io::readPcd(head + "VIEWPOINT 0 0 0 1 0 0" + tail, "v.pcd"), "v.pcd",
+                     "PCD header line 9: expected 'VIEWPOINT tx ty tz qw qx qy qz' (7 numbers), "
+                     "got 6");
+  EXPECT_INPUT_ERROR(io::readPcd(head + "VIEWPOINT 0 0 0 1 0 0 0 0" + tail, "v.pcd"), "v.pcd",
+                     "got 8");
+  EXPECT_INPUT_ERROR(io::readPcd(head + "VIEWPOINT 0 nan 0 1 0 0 0" + tail, "v.pcd"), "v.pcd",
+                     "PCD header line 9: VIEWPOINT value 'nan' is not a finite number");
+  EXPECT_INPUT_ERROR(io::readPcd(head + "VIEWPOINT 0 0 1e39 1 0 0 0" + tail, "v.pcd"), "v.pcd",
+                     "VIEWPOINT value '1e39' is not a finite number");
+  EXPECT_INPUT_ERROR(io::readPcd(head + "VIEWPOINT 0 0 0 one 0 0 0" + tail, "v.pcd"), "v.pcd",
+                     "VIEWPOINT value 'one'");
+  EXPECT_INPUT_ERROR(io::readPcd(head + "VIEWPOINT 0 0 0 2 0 0 0" + tail, "v.pcd"), "v.pcd",
+                     "PCD header line 9: VIEWPOINT quaternion (w x y z) has length 2.000000, not 1");
+  EXPECT_INPUT_ERROR(io::readPcd(head + "VIEWPOINT 0 0 0 0 0 0 0" + tail, "v.pcd"), "v.pcd",
+                     "has length 0.000000, not 1");
+}

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -69,6 +70,34 @@ TEST(Classify, FromAConfigFileAndAnObjectFile)
   EXPECT_EQ(classify.getObjectClass(), "mug");
   EXPECT_TRUE(classify.getGrippingPoint().isApprox(expected.grasp.position, 1e-6f));
   EXPECT_TRUE(classify.getGrippingVector().isApprox(expected.grasp.approach(), 1e-6f));
+}
+
+TEST(Classify, SetSensorOriginOverridesTheCloudsUntilToldToUseItAgain)
+{
+  auto pipeline = smallPipeline();
+  Classify classify(pipeline);
+  auto cloud = std::make_shared<pcl_grasp_test::XYZCloud>(
+      *pcl_grasp_test::sampleMesh(pcl_grasp_test::bottleMesh(), 2000, 3));
+  const Eigen::Vector3f in_file(0.7f, 0.2f, 0.3f), given(-0.6f, -0.3f, 0.4f);
+  cloud->sensor_origin_.head<3>() = in_file;
+  classify.setPointCloud(cloud);
+  ASSERT_TRUE(classify.getResult().sensor_origin.has_value());
+  EXPECT_TRUE(classify.getResult().sensor_origin->isApprox(in_file));
+
+  classify.setSensorOrigin(given);
+  EXPECT_TRUE(classify.getResult().sensor_origin->isApprox(given));
+  const auto expected = pipeline->run(cloud, given);
+  EXPECT_TRUE(classify.getGrippingVector().isApprox(expected.grasp.approach(), 1e-6f));
+  // Kept for the next cloud too.
+  classify.setPointCloud(cloud);
+  EXPECT_TRUE(classify.getResult().sensor_origin->isApprox(given));
+
+  classify.setSensorOrigin(std::nullopt);
+  EXPECT_FALSE(classify.getResult().sensor_origin.has_value());
+  classify.useCloudSensorOrigin();
+  EXPECT_TRUE(classify.getResult().sensor_origin->isApprox(in_file));
+  EXPECT_THROW(classify.setSensorOrigin(Eigen::Vector3f(0.f, INFINITY, 0.f)),
+               pcl_grasp::ParameterError);
 }
 
 TEST(Classify, GetBeforeSetIsAnInputError)

@@ -2,6 +2,7 @@
 
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/filters/filter_stages.h>
+#include <pcl_grasp/filters/virtual_scanner.h>
 #include <pcl_grasp/pipeline/filter_stage_registry.h>
 #include <pcl_grasp/pipeline/pipeline.h>
 
@@ -12,7 +13,9 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -439,4 +442,107 @@ TEST(Pipeline, SensorOriginIsMappedIntoTheAlignedFrame)
     const Eigen::Vector3f towards_object = result.grasp.position - sensor;
     EXPECT_GT(result.grasp.approach().dot(towards_object.normalized()), 0.5f) << "side " << side;
   }
+}
+
+namespace
+{
+/** A pipeline that grasps every class with bottle_side, for the tests of where it comes from. */
+XYZPipeline
+bottleSidePipeline()
+{
+  auto pipeline = bareInCodePipeline();
+  pcl_grasp::GraspPlan plan = pcl_grasp::GraspPlan::defaults();
+  for (auto& entry : plan.strategies)
+    entry.second = {"bottle_side"};
+  pipeline.setGraspPlanner(std::make_shared<pcl_grasp::GraspPlanner>(plan));
+  return pipeline;
+}
+
+float
+degreesBetween(const Eigen::Vector3f& a, const Eigen::Vector3f& b)
+{
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.f, 1.f)) * 180.f /
+         static_cast<float>(M_PI);
+}
+}  // namespace
+
+TEST(Pipeline, SingleViewsFromEightAzimuthsInATiltedCameraFrameAreApproachedFromTheCamera)
+{
+  // The check: a bottle seen by a camera at 8 azimuths (35 degrees above the table,
+  // 0.7 m away), each view given in a tilted frame (as a segment cut from a camera's frame
+  // arrives) with its up direction and the camera position in that frame. bottle_side's approach,
+  // projected on the table, must point from the camera towards the object within 60 degrees.
+  const pcl_grasp::TriangleMesh bottle = pcl_grasp_test::bottleMesh();
+  const Eigen::Affine3f table_to_input =
+      Eigen::Translation3f(0.1f, -0.3f, 0.9f) *
+      Eigen::AngleAxisf(2.1f, Eigen::Vector3f(0.3f, 1.f, -0.4f).normalized());
+  auto pipeline = bottleSidePipeline();
+  pcl_grasp::UprightAlignmentParameters alignment = pipeline.getAlignment();
+  alignment.up = table_to_input.linear() * Eigen::Vector3f::UnitZ();
+  pipeline.setAlignment(alignment);
+  for (int k = 0; k < 8; ++k) {
+    const float azimuth = static_cast<float>(k) * static_cast<float>(M_PI) / 4.f;
+    SCOPED_TRACE("azimuth " + std::to_string(45 * k));
+    pcl_grasp::VirtualScanner scanner;
+    scanner.setInputMesh(std::make_shared<pcl_grasp::TriangleMesh>(bottle));
+    pcl_grasp::VirtualScanner::Parameters parameters;
+    pcl_grasp::VirtualScanner::lookAtSpherical(parameters, {0.f, 0.f, 0.1f}, azimuth, 0.61f, 0.7f);
+    scanner.setParameters(parameters);
+    pcl_grasp_test::XYZCloud view;
+    scanner.scan(view);
+    auto input = std::make_shared<pcl_grasp_test::XYZCloud>();
+    pcl::transformPointCloud(view, *input, table_to_input);
+    const Eigen::Vector3f camera = table_to_input * parameters.eye;
+    input->sensor_origin_.head<3>() = camera;
+
+    const PipelineResult result = pipeline.run(input);
+    ASSERT_TRUE(result.has_grasp);
+    ASSERT_TRUE(result.sensor_origin.has_value());
+    EXPECT_TRUE(result.sensor_origin->isApprox(camera, 1e-6f));
+    EXPECT_TRUE(result.up.isApprox(alignment.up.normalized(), 1e-6f));
+    // Back in the table frame: the approach's horizontal part against camera -> object.
+    const Eigen::Vector3f approach = table_to_input.linear().transpose() * result.grasp.approach();
+    const Eigen::Vector3f position = table_to_input.inverse() * result.grasp.position;
+    const Eigen::Vector3f from_camera = position - parameters.eye;
+    EXPECT_LT(degreesBetween({approach.x(), approach.y(), 0.f},
+                             {from_camera.x(), from_camera.y(), 0.f}),
+              60.f);
+  }
+}
+
+TEST(Pipeline, AnExplicitSensorOriginOverridesTheCloudsAndNulloptIgnoresIt)
+{
+  auto pipeline = bottleSidePipeline();
+  auto cloud = std::make_shared<pcl_grasp_test::XYZCloud>(
+      *pcl_grasp_test::sampleMesh(pcl_grasp_test::bottleMesh(), 2000, 4));
+  cloud->sensor_origin_.head<3>() = Eigen::Vector3f(0.8f, 0.f, 0.3f);
+  const Eigen::Vector3f given(-0.8f, 0.1f, 0.3f);
+  const PipelineResult from_cloud = pipeline.run(cloud);
+  const PipelineResult from_argument = pipeline.run(cloud, given);
+  const PipelineResult unknown = pipeline.run(cloud, std::nullopt);
+  ASSERT_TRUE(from_cloud.has_grasp && from_argument.has_grasp && unknown.has_grasp);
+  EXPECT_TRUE(from_cloud.sensor_origin->isApprox(Eigen::Vector3f(0.8f, 0.f, 0.3f)));
+  EXPECT_TRUE(from_argument.sensor_origin->isApprox(given));
+  EXPECT_FALSE(unknown.sensor_origin.has_value());
+  EXPECT_LT(from_cloud.grasp.approach().x(), -0.9f);  // from +X towards the object
+  EXPECT_GT(from_argument.grasp.approach().x(), 0.9f);
+  // A zero sensor_origin_ (PCL's default) means unknown.
+  cloud->sensor_origin_.setZero();
+  EXPECT_FALSE(pipeline.run(cloud).sensor_origin.has_value());
+  EXPECT_THROW(pipeline.run(cloud, Eigen::Vector3f(0.f, std::nanf(""), 1.f)),
+               pcl_grasp::InputError);
+}
+
+TEST(Pipeline, ASensorOriginInsideTheObjectIsNotUsedAndSaysWhy)
+{
+  auto pipeline = bottleSidePipeline();
+  const auto cloud = pcl_grasp_test::sampleMesh(pcl_grasp_test::bottleMesh(), 2000, 4);
+  const PipelineResult result = pipeline.run(cloud, Eigen::Vector3f(0.f, 0.f, 0.1f));
+  ASSERT_TRUE(result.has_grasp);
+  EXPECT_FALSE(result.sensor_origin.has_value());
+  ASSERT_FALSE(result.warnings.empty());
+  EXPECT_NE(result.warnings.front().find("the sensor origin lies inside the object's bounding box"),
+            std::string::npos);
+  const PipelineResult without = pipeline.run(cloud, std::nullopt);
+  EXPECT_TRUE(result.grasp.position.isApprox(without.grasp.position, 0.f));
 }

@@ -118,6 +118,33 @@ TEST(ObjectFigure, DrawsTheFingersWhereTheGraspIs)
   EXPECT_EQ(pixelAt(canvas, camera, data.grasp.position), pcl_grasp::palette::kApproach);
 }
 
+TEST(ObjectFigure, DrawsTheCameraDirectionOnTheCamerasSideOnlyWhenKnown)
+{
+  ObjectFigureData data = bareGraspData();
+  data.has_grasp = false;
+  const ObjectFigure figure;
+  auto count_camera_pixels = [&](const ObjectFigureData& d, int& left, int& right) {
+    const Canvas canvas = figure.renderView(d, FigureView::top, 300, 300);
+    left = right = 0;
+    for (int y = 0; y < 300; ++y)
+      for (int x = 0; x < 300; ++x)
+        if (canvas.getPixel(x, y) == pcl_grasp::palette::kCamera)
+          ++(x < 150 ? left : right);
+  };
+  int left = 0, right = 0;
+  count_camera_pixels(data, left, right);
+  EXPECT_EQ(left + right, 0);
+  // A camera far out along -X: the arrow lies on the left of the top view (right is +X).
+  data.sensor_origin = Eigen::Vector3f(-0.8f, 0.05f, 0.4f);
+  count_camera_pixels(data, left, right);
+  EXPECT_GT(left, 20);
+  EXPECT_EQ(right, 0);
+  data.sensor_origin = Eigen::Vector3f(0.8f, 0.05f, 0.4f);
+  count_camera_pixels(data, left, right);
+  EXPECT_EQ(left, 0);
+  EXPECT_GT(right, 20);
+}
+
 TEST(ObjectFigure, HandlePointsAreDrawnInTheHandleColour)
 {
   ObjectFigureData data = pcl_grasp_test::mugFigureData();

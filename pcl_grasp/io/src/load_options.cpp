@@ -7,6 +7,8 @@
 
 #include <cctype>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace pcl_grasp
 {
@@ -30,6 +32,31 @@ lower(std::string text)
   for (auto& c : text)
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return text;
+}
+
+/** count comma-separated finite numbers; ParameterError "<what> '<text>': ..." otherwise. */
+std::vector<double>
+parseNumbers(const std::string& text, std::size_t count, const std::string& what)
+{
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    parts.push_back(trim(text.substr(start, comma == std::string::npos ? comma : comma - start)));
+    if (comma == std::string::npos)
+      break;
+    start = comma + 1;
+  }
+  if (parts.size() != count)
+    throw ParameterError(what + " " + detail::quote(text) + ": expected " +
+                         std::to_string(count) + " comma-separated numbers, found " +
+                         std::to_string(parts.size()));
+  std::vector<double> values(count);
+  for (std::size_t k = 0; k < count; ++k)
+    if (!detail::parseDouble(parts[k], values[k]) || !std::isfinite(values[k]))
+      throw ParameterError(what + " " + detail::quote(text) + ": entry " + std::to_string(k) +
+                           " " + detail::quote(parts[k]) + " is not a finite number");
+  return values;
 }
 
 // Largest deviation of R * R^T from the identity; det must be about +1 for a proper rotation.
@@ -87,31 +114,36 @@ upAxisRotation(const std::string& up)
 Eigen::Matrix3f
 parseRotation(const std::string& nine)
 {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = nine.find(',', start);
-    parts.push_back(trim(nine.substr(start, comma == std::string::npos ? comma : comma - start)));
-    if (comma == std::string::npos)
-      break;
-    start = comma + 1;
-  }
-  if (parts.size() != 9)
-    throw ParameterError("rotation " + detail::quote(nine) +
-                         ": expected 9 comma-separated numbers, found " +
-                         std::to_string(parts.size()));
+  const std::vector<double> values = parseNumbers(nine, 9, "rotation");
   Eigen::Matrix3f r;
-  for (int k = 0; k < 9; ++k) {
-    double value = 0.0;
-    if (!detail::parseDouble(parts[k], value) || !std::isfinite(value))
-      throw ParameterError("rotation " + detail::quote(nine) + ": entry " + std::to_string(k) +
-                           " " + detail::quote(parts[k]) + " is not a finite number");
-    r(k / 3, k % 3) = static_cast<float>(value);
-  }
+  for (int k = 0; k < 9; ++k)
+    r(k / 3, k % 3) = static_cast<float>(values[k]);
   if (!isRotation(r, 1e-3))
     throw ParameterError("rotation " + detail::quote(nine) +
                          ": not a rotation (rows must be orthonormal within 1e-3, determinant +1)");
   return r;
+}
+
+Eigen::Vector3f
+parseVector3(const std::string& text, const std::string& what)
+{
+  const std::vector<double> values = parseNumbers(text, 3, what);
+  const Eigen::Vector3d v(values[0], values[1], values[2]);
+  if (v.cwiseAbs().maxCoeff() > std::numeric_limits<float>::max())
+    throw ParameterError(what + " " + detail::quote(text) + ": beyond the range of a float");
+  return v.cast<float>();
+}
+
+Eigen::Vector3f
+parseUpDirection(const std::string& up)
+{
+  if (up.find(',') == std::string::npos)
+    return upAxisRotation(up).row(2).transpose();
+  const Eigen::Vector3f v = parseVector3(up, "up direction");
+  const double length = v.cast<double>().norm();
+  if (!(length > 1e-6))
+    throw ParameterError("up direction " + detail::quote(up) + ": has no length");
+  return (v.cast<double>() / length).cast<float>();
 }
 
 void
@@ -136,6 +168,12 @@ transformGeometry(Geometry& geometry, const LoadOptions& options)
     p = (m * p.cast<double>()).cast<float>();
   for (auto& n : geometry.normals)
     n = (r * n.cast<double>()).cast<float>();
+  if (geometry.viewpoint) {
+    Viewpoint& viewpoint = *geometry.viewpoint;
+    viewpoint.origin = (m * viewpoint.origin.cast<double>()).cast<float>();
+    const Eigen::Matrix3d orientation = viewpoint.orientation.toRotationMatrix().cast<double>();
+    viewpoint.orientation = Eigen::Quaternionf((r * orientation).cast<float>()).normalized();
+  }
 }
 
 }  // namespace io

@@ -3,6 +3,7 @@
 #include "lzf.h"
 #include "reader_detail.h"
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -47,7 +48,35 @@ struct PcdHeader
   PcdEncoding encoding = PcdEncoding::ascii;
   std::size_t data_offset = 0;
   std::size_t data_line = 1;
+  std::optional<Viewpoint> viewpoint;
 };
+
+/** "VIEWPOINT tx ty tz qw qx qy qz": seven finite numbers, the quaternion of unit length (within
+ * kUnitTolerance: PCL writes six significant digits); stored normalised. */
+Viewpoint
+parseViewpoint(const std::vector<std::string_view>& tokens, const std::string& name,
+               const std::string& where)
+{
+  constexpr double kUnitTolerance = 1e-3;
+  if (tokens.size() != 8)
+    fail(name, where + "expected 'VIEWPOINT tx ty tz qw qx qy qz' (7 numbers), got " +
+                   std::to_string(tokens.size() - 1));
+  double v[7];
+  for (std::size_t k = 0; k < 7; ++k)
+    if (!detail::parseDouble(tokens[k + 1], v[k]) || !std::isfinite(v[k]) ||
+        std::abs(v[k]) > std::numeric_limits<float>::max())
+      fail(name, where + "VIEWPOINT value " + detail::quote(tokens[k + 1]) +
+                     " is not a finite number");
+  const double norm = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
+  if (!(std::abs(norm - 1.0) <= kUnitTolerance))
+    fail(name, where + "VIEWPOINT quaternion (w x y z) has length " + std::to_string(norm) +
+                   ", not 1");
+  Viewpoint viewpoint;
+  viewpoint.origin = Eigen::Vector3d(v[0], v[1], v[2]).cast<float>();
+  viewpoint.orientation =
+      Eigen::Quaterniond(v[3] / norm, v[4] / norm, v[5] / norm, v[6] / norm).cast<float>();
+  return viewpoint;
+}
 
 PcdHeader
 parseHeader(std::string_view bytes, const std::string& name)
@@ -119,6 +148,7 @@ parseHeader(std::string_view bytes, const std::string& name)
       have_points = true;
     }
     else if (key == "VIEWPOINT") {
+      header.viewpoint = parseViewpoint(tokens, name, where);
     }
     else if (key == "DATA") {
       if (tokens.size() != 2)
@@ -603,6 +633,7 @@ readPcd(std::string_view bytes, const std::string& name, const ReadLimits& limit
   }
   detail::finalizeGeometry(geometry, name);
   geometry.format = FileFormat::pcd;
+  geometry.viewpoint = header.viewpoint;
   return geometry;
 }
 

@@ -33,6 +33,24 @@ Classify::setPointCloud(const std::string& file, const io::LoadOptions& options)
   setPointCloud(io::loadObject<pcl::PointXYZ>(file, options));
 }
 
+void
+Classify::setSensorOrigin(const std::optional<Eigen::Vector3f>& sensor_origin)
+{
+  if (sensor_origin && !sensor_origin->allFinite())
+    throw ParameterError(std::string(getClassName()) + ": setSensorOrigin: not finite");
+  sensor_origin_given_ = true;
+  sensor_origin_ = sensor_origin;
+  result_.reset();
+}
+
+void
+Classify::useCloudSensorOrigin()
+{
+  sensor_origin_given_ = false;
+  sensor_origin_.reset();
+  result_.reset();
+}
+
 const PipelineResult&
 Classify::compute()
 {
@@ -40,7 +58,8 @@ Classify::compute()
     throw InputError(std::string(getClassName()) +
                      ": no point cloud set (call setPointCloud before asking for a result)");
   if (!result_)
-    result_ = pipeline_->run(cloud_);
+    result_ = sensor_origin_given_ ? pipeline_->run(cloud_, sensor_origin_)
+                                   : pipeline_->run(cloud_);
   return *result_;
 }
 

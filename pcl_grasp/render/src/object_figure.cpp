@@ -61,6 +61,33 @@ viewTitle(FigureView view)
   return "perspective";
 }
 
+/** The arrow that shows where the camera saw the object from: pointing at the object's bounding
+ * box from the camera's side, a box's half-diagonal long. False when there is no camera. */
+bool
+cameraArrow(const ObjectFigureData& data, Eigen::Vector3f& tail, Eigen::Vector3f& head)
+{
+  if (!data.sensor_origin || !data.sensor_origin->allFinite() || !data.cloud)
+    return false;
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
+  Eigen::Vector3f hi = -lo;
+  for (const auto& p : *data.cloud)
+    if (p.getVector3fMap().allFinite()) {
+      lo = lo.cwiseMin(p.getVector3fMap());
+      hi = hi.cwiseMax(p.getVector3fMap());
+    }
+  if (!(lo.array() <= hi.array()).all())
+    return false;
+  const Eigen::Vector3f centre = 0.5f * (lo + hi);
+  const Eigen::Vector3f towards_camera = *data.sensor_origin - centre;
+  const float radius = std::max(0.5f * (hi - lo).norm(), 1e-3f);
+  if (!(towards_camera.norm() > 0.f))
+    return false;
+  const Eigen::Vector3f d = towards_camera.normalized();
+  head = centre + 1.1f * radius * d;
+  tail = centre + 2.1f * radius * d;
+  return true;
+}
+
 /** Everything a view must show: the finite points, the gripper, markers and the cylinder. */
 std::vector<Eigen::Vector3f>
 scenePoints(const ObjectFigureData& data, bool with_gripper)
@@ -85,6 +112,11 @@ scenePoints(const ObjectFigureData& data, bool with_gripper)
       if (marker.direction.allFinite())
         points.push_back(marker.position + marker.direction);
     }
+  Eigen::Vector3f camera_tail, camera_head;
+  if (cameraArrow(data, camera_tail, camera_head)) {
+    points.push_back(camera_tail);
+    points.push_back(camera_head);
+  }
   if (data.has_cylinder) {
     const CylinderOutline& c = data.cylinder;
     const Eigen::Vector3f d = c.axis_direction;
@@ -193,6 +225,9 @@ captionLines(const ObjectFigureData& data, bool show_timings)
   }
   else
     lines.push_back({"grasp: none", palette::kFailure});
+  lines.push_back(
+      {data.sensor_origin ? "camera: known (arrow: seen from there)" : "camera: unknown",
+       palette::kDimText});
   if (show_timings && !data.timings_ms.empty()) {
     std::string times = "times (ms):";
     for (const auto& [stage, ms] : data.timings_ms)
@@ -219,6 +254,8 @@ drawLegend(Canvas& canvas, const ObjectFigureData& data, int x, int baseline, do
       {palette::kCylinder, "cylinder fit"},
       {palette::kGripper, "gripper"},
       {palette::kApproach, "approach, gripping point"}};
+  if (data.sensor_origin)
+    items.push_back({palette::kCamera, "camera direction"});
   if (!data.bucket_maxima.empty())
     items.insert(items.begin() + 2, {palette::kBucketMaximum, "rim bucket maxima"});
   if (!data.annotations.markers.empty())
@@ -363,6 +400,10 @@ ObjectFigure::drawScene(const ObjectFigureData& data, const Camera& camera, Canv
 
   for (const auto& p : data.bucket_maxima)
     painter.drawMarker(p, palette::kBucketMaximum, parameters_.marker_radius_px);
+
+  Eigen::Vector3f camera_tail, camera_head;
+  if (cameraArrow(data, camera_tail, camera_head))
+    painter.drawArrow(camera_tail, camera_head, palette::kCamera, line + 1.f, 10.f + 2.f * line);
 
   const double text_scale = 0.8 * textScale();
   for (const auto& marker : data.annotations.markers) {

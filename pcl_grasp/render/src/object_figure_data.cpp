@@ -25,6 +25,8 @@ ObjectFigureData::fromResult(const PipelineResult& result, const std::string& na
   data.has_grasp = result.has_grasp;
   if (result.has_grasp)
     data.grasp = result.grasp.transformed(result.input_to_aligned);
+  if (result.sensor_origin)
+    data.sensor_origin = result.input_to_aligned * *result.sensor_origin;
   data.gripper = gripper;
   data.timings_ms = result.timings_ms;
   data.warnings = result.warnings;

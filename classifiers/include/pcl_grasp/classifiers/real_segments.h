@@ -44,9 +44,10 @@ struct RealSegmentEntry
 std::vector<RealSegmentEntry>
 readRealSegmentManifest(const std::string& manifest_path);
 
-/** Loads a segment's PCD (x y z, metres, table frame); sensor_origin_ is set to
- * camera_in_table_frame. Throws InputError "<path>: ..." if the file cannot be read or its point
- * count differs from a non-zero n_points (a file and manifest out of step). */
+/** Loads a segment's PCD (x y z, metres, table frame); sensor_origin_ is its VIEWPOINT's, or
+ * camera_in_table_frame for a file without one. Throws InputError "<path>: ..." if the file cannot
+ * be read, its point count differs from a non-zero n_points or its VIEWPOINT's position from a
+ * non-zero camera_in_table_frame by more than 1 mm (a file and manifest out of step). */
 pcl::PointCloud<pcl::PointXYZ>::Ptr
 loadRealSegment(const RealSegmentEntry& entry);
 

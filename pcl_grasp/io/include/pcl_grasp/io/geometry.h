@@ -3,9 +3,11 @@
 #include <pcl_grasp/io/file_format.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace pcl_grasp
@@ -23,6 +25,14 @@ struct ReadLimits
   std::uint64_t max_elements = 10'000'000;
 };
 
+/** The pose of the sensor that took a point set, in the file's frame: a PCD's VIEWPOINT line
+ * (translation, then quaternion w x y z), PCL's sensor_origin_ and sensor_orientation_. */
+struct Viewpoint
+{
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();
+  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();  ///< unit length
+};
+
 /** Raw geometry of a file: vertices (file units), triangles (empty for a point set), optional
  * per-vertex normals/colours if present.
  *
@@ -37,6 +47,9 @@ struct Geometry
   FileFormat format = FileFormat::ply;
   std::size_t dropped_non_finite = 0;  ///< points removed for a NaN or infinite coordinate
   std::size_t dropped_faces = 0;       ///< faces removed: fewer than 3 corners, or a removed point
+  /** A PCD file's VIEWPOINT, when it has one (PCL writes "0 0 0 1 0 0 0" when the pose is not
+   * known, which reads as an origin of zero). */
+  std::optional<Viewpoint> viewpoint;
 
   bool isMesh() const { return !triangles.empty(); }
 };

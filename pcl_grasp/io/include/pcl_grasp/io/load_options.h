@@ -50,11 +50,21 @@ Eigen::Matrix3f upAxisRotation(const std::string& up);
  * orthonormal matrix (within 1e-3) with determinant +1. */
 Eigen::Matrix3f parseRotation(const std::string& nine);
 
+/** "x,y,z": three comma-separated finite numbers (e.g. a camera position). Throws ParameterError
+ * "<what> '<text>': ..." otherwise. */
+Eigen::Vector3f parseVector3(const std::string& text, const std::string& what);
+
+/** An up direction: an axis name as upAxisRotation takes ("+Y"), or three comma-separated numbers
+ * "x,y,z" of any non-zero length, normalised (such as the up_normal_camera column of the real
+ * segments' manifest: the table normal in a camera's frame). Throws ParameterError otherwise. */
+Eigen::Vector3f parseUpDirection(const std::string& up);
+
 /** Throws ParameterError naming the field if scale_to_m is not positive and finite, rotation is
  * not a proper rotation, or mesh_points is 0. */
 void validateLoadOptions(const LoadOptions& options);
 
-/** Applies p -> scale_to_m * (rotation * p) to the points and rotation to the normals. */
+/** Applies p -> scale_to_m * (rotation * p) to the points and the viewpoint's origin, and rotation
+ * to the normals and the viewpoint's orientation. */
 void transformGeometry(Geometry& geometry, const LoadOptions& options);
 
 }  // namespace io

@@ -21,6 +21,9 @@ namespace io
  * pcl::PointNormal: sampled points get their triangle's outward normal; file points get the file's
  * normals (rotated), or NaN normals when the file has none (report->has_normals tells).
  * pcl::PointXYZRGB: the file's colours (interpolated across a triangle when sampled), else black.
+ * A PCD's VIEWPOINT becomes the cloud's sensor_origin_ and sensor_orientation_, mapped as the
+ * points are (origin scaled and rotated, orientation rotated); otherwise they are PCL's defaults
+ * (zero origin, identity).
  *
  * \code
  * pcl_grasp::io::LoadOptions options;

@@ -45,6 +45,15 @@ public:
   void
   setPointCloud(const std::string& file, const io::LoadOptions& options = {});
 
+  /** The camera position in the frame of the cloud set, metres, for every later result: it
+   * overrides the cloud's sensor_origin_ (which loading a PCD fills from its VIEWPOINT). nullopt:
+   * the camera position is not known. Throws ParameterError for a non-finite one. */
+  void
+  setSensorOrigin(const std::optional<Eigen::Vector3f>& sensor_origin);
+  /** Back to the default: the cloud's own sensor_origin_, unless it is (0, 0, 0). */
+  void
+  useCloudSensorOrigin();
+
   /** "bottle", "plate", "mug" (the bundle's classes) or "unknown". Throws InputError before any
    * setPointCloud; whatever Pipeline::run throws. */
   std::string
@@ -79,6 +88,9 @@ private:
 
   std::shared_ptr<Pipeline<pcl::PointXYZ>> pipeline_;
   pcl::PointCloud<pcl::PointXYZ>::ConstPtr cloud_;
+  /** Set by setSensorOrigin: sensor_origin_ replaces the cloud's. */
+  bool sensor_origin_given_ = false;
+  std::optional<Eigen::Vector3f> sensor_origin_;
   std::optional<PipelineResult> result_;
 };
 

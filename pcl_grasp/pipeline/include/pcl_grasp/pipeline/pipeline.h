@@ -22,8 +22,11 @@ namespace pcl_grasp
  * one-vs-rest classifier -> grasp planner, with the grasp mapped back to the input frame.
  *
  * The input is one segmented object in a frame whose up direction is the configuration's
- * alignment.up (+Z by default). If the cloud's sensor_origin_ is not zero it is taken as the
- * camera position in the input frame and given to the grasp estimators (in the aligned frame).
+ * alignment.up (+Z by default). The camera position, when known, is given to the grasp estimators
+ * (mapped into the aligned frame): a single view shows only the camera's side of the object, and
+ * the strategies approach from that side. run(cloud) takes it from the cloud's sensor_origin_
+ * (where a PCD file's VIEWPOINT is loaded to) unless that is (0, 0, 0), PCL's default for "not
+ * set"; run(cloud, sensor_origin) is told it explicitly.
  *
  * \code
  * auto pipeline = pcl_grasp::Pipeline<pcl::PointXYZ>(pcl_grasp::loadPipelineConfig(path));
@@ -121,13 +124,23 @@ public:
    * overflow the float squares and cubes of the alignment and the estimators. */
   static constexpr float kMaxCoordinateM = 1e5f;
 
-  /** Classifies the object and plans its grasp (see PipelineResult). Throws InputError for a null
-   * or empty cloud, one over getMaxInputPoints() points, a finite point or sensor origin with a
-   * coordinate beyond +-kMaxCoordinateM, a cloud a stage cannot process or that no points
-   * survive; ModelError if no signature or classifier is set or they do not match. A grasp that
-   * no strategy can give is not an error: has_grasp is false and warnings say why. */
+  /** Classifies the object and plans its grasp (see PipelineResult), with the cloud's
+   * sensor_origin_ as the camera position unless it is (0, 0, 0) or not finite (then unknown).
+   * Throws InputError for a null or empty cloud, one over getMaxInputPoints() points, a finite
+   * point or sensor origin with a coordinate beyond +-kMaxCoordinateM, a cloud a stage cannot
+   * process or that no points survive; ModelError if no signature or classifier is set or they do
+   * not match. A grasp that no strategy can give is not an error: has_grasp is false and warnings
+   * say why. */
   PipelineResult
   run(const typename PointCloud::ConstPtr& cloud);
+
+  /** The same with the camera position given, in the input cloud's frame (metres); nullopt: not
+   * known (the cloud's sensor_origin_ is ignored). A sensor origin inside the object's bounding
+   * box cannot be a camera that saw it: it is not used, and a warning says so. Throws InputError
+   * for a non-finite one, and as run(cloud). */
+  PipelineResult
+  run(const typename PointCloud::ConstPtr& cloud,
+      const std::optional<Eigen::Vector3f>& sensor_origin);
 
   static const char*
   getClassName()

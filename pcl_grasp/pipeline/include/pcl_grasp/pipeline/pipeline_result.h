@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +35,12 @@ struct PipelineResult
   std::vector<std::pair<std::string, double>> timings_ms;
   /** Grasp fallbacks and other problems that did not stop the run, one sentence each. */
   std::vector<std::string> warnings;
+  /** The camera position the grasp strategies were given, in the frame of the cloud given to
+   * run(); nullopt when it was not known or not used (warnings then say why). */
+  std::optional<Eigen::Vector3f> sensor_origin;
+  /** The up direction the alignment stood the object on, in the frame of the cloud given to run()
+   * (unit length). */
+  Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
   std::size_t input_points = 0;
   /** Finite points after the filters: what the signature and grasp saw (aligned_cloud's size). */
   std::size_t filtered_points = 0;

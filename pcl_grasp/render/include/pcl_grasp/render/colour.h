@@ -64,6 +64,7 @@ constexpr Colour kCylinder{40, 210, 230};       ///< the fitted cylinder's outli
 constexpr Colour kGripper{70, 110, 255};        ///< fingers and palm
 constexpr Colour kApproach{235, 50, 50};        ///< approach arrow and gripping point
 constexpr Colour kContact{230, 70, 230};        ///< contacts and their normals (--check)
+constexpr Colour kCamera{250, 220, 60};         ///< the direction the camera saw the object from
 constexpr Colour kSuccess{90, 220, 110};
 constexpr Colour kFailure{240, 70, 70};
 constexpr Colour kMisclassified{230, 20, 20};   ///< the sheet's frame of a wrong tile

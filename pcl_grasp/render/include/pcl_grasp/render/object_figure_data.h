@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,6 +57,9 @@ struct ObjectFigureData
   bool has_grasp = false;
   /** In the aligned frame. */
   Grasp grasp;
+  /** The camera position the grasp was planned with, in the aligned frame; drawn as an arrow
+   * from the camera's side when set. */
+  std::optional<Eigen::Vector3f> sensor_origin;
   GripperModel gripper;
   std::vector<std::pair<std::string, double>> timings_ms;
   std::vector<std::string> warnings;

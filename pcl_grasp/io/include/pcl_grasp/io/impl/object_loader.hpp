@@ -128,6 +128,11 @@ cloudFromGeometry(Geometry geometry, const std::string& name, const LoadOptions&
   cloud->width = static_cast<std::uint32_t>(cloud->size());
   cloud->height = 1;
   cloud->is_dense = true;
+  if (geometry.viewpoint) {
+    const Eigen::Vector3f& origin = geometry.viewpoint->origin;
+    cloud->sensor_origin_ = Eigen::Vector4f(origin.x(), origin.y(), origin.z(), 0.f);
+    cloud->sensor_orientation_ = geometry.viewpoint->orientation;
+  }
   info.points_out = cloud->size();
   if (report)
     *report = info;

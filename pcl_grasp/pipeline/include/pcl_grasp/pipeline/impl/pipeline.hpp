@@ -24,6 +24,20 @@ millisecondsSince(const Clock::time_point& start)
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+/** Whether p lies within the axis-aligned bounding box of the cloud's points. */
+inline bool
+insideBoundingBox(const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3f& p)
+{
+  if (cloud.empty())
+    return false;
+  Eigen::Vector3f lo = cloud[0].getVector3fMap(), hi = lo;
+  for (const auto& point : cloud) {
+    lo = lo.cwiseMin(point.getVector3fMap());
+    hi = hi.cwiseMax(point.getVector3fMap());
+  }
+  return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+}
+
 /** "<source>: <key>: <message>", without repeating the source if the message has it. */
 std::string
 configMessage(const std::string& source, const std::string& key, const std::string& message);
@@ -202,6 +216,20 @@ template <typename PointT>
 PipelineResult
 Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud)
 {
+  std::optional<Eigen::Vector3f> sensor_origin;
+  if (cloud) {
+    const Eigen::Vector3f origin = cloud->sensor_origin_.template head<3>();
+    if (origin.allFinite() && !origin.isZero(0.f))
+      sensor_origin = origin;
+  }
+  return run(cloud, sensor_origin);
+}
+
+template <typename PointT>
+PipelineResult
+Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud,
+                      const std::optional<Eigen::Vector3f>& sensor_origin)
+{
   using pipeline_detail::Clock;
   using pipeline_detail::millisecondsSince;
   const std::string who = getClassName();
@@ -220,8 +248,9 @@ Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud)
                        std::to_string(static_cast<int>(kMaxCoordinateM)) +
                        " m of the origin (is the cloud in metres?)");
   }
-  const Eigen::Vector3f origin = cloud->sensor_origin_.template head<3>();
-  if (origin.allFinite() && origin.cwiseAbs().maxCoeff() > kMaxCoordinateM)
+  if (sensor_origin && !sensor_origin->allFinite())
+    throw InputError(who + "::run: the sensor origin is not finite");
+  if (sensor_origin && sensor_origin->cwiseAbs().maxCoeff() > kMaxCoordinateM)
     throw InputError(who + "::run: the sensor origin lies beyond " +
                      std::to_string(static_cast<int>(kMaxCoordinateM)) + " m of the origin");
   if (!signature_)
@@ -274,14 +303,22 @@ Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud)
   const Eigen::Affine3f input_to_aligned = alignment.getTransform() * input_to_current;
   // The alignment leaves out non-finite points that no filter removed.
   result.filtered_points = aligned_xyz->size();
-  std::optional<Eigen::Vector3f> sensor_origin;
-  const Eigen::Vector3f input_origin = cloud->sensor_origin_.template head<3>();
-  if (!input_origin.isZero(0.f) && input_origin.allFinite()) {
-    sensor_origin = input_to_aligned * input_origin;
-    aligned_xyz->sensor_origin_.template head<3>() = *sensor_origin;
+  result.up = (input_to_current.linear().inverse() * alignment_.up).normalized();
+  std::optional<Eigen::Vector3f> aligned_origin;
+  if (sensor_origin) {
+    aligned_origin = input_to_aligned * *sensor_origin;
+    if (pipeline_detail::insideBoundingBox(*aligned_xyz, *aligned_origin)) {
+      result.warnings.push_back(
+          "the sensor origin lies inside the object's bounding box, where no camera that saw it "
+          "can be; planned as if the camera position were unknown");
+      aligned_origin.reset();
+    }
+    else
+      result.sensor_origin = sensor_origin;
   }
-  else
-    aligned_xyz->sensor_origin_.setZero();
+  aligned_xyz->sensor_origin_.setZero();
+  if (aligned_origin)
+    aligned_xyz->sensor_origin_.template head<3>() = *aligned_origin;
   aligned_xyz->sensor_orientation_ = Eigen::Quaternionf::Identity();
   result.input_to_aligned = input_to_aligned;
   result.aligned_cloud = aligned_xyz;
@@ -307,7 +344,7 @@ Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud)
 
   start = Clock::now();
   try {
-    const Grasp aligned_grasp = planner_->plan(aligned_xyz, result.label, sensor_origin);
+    const Grasp aligned_grasp = planner_->plan(aligned_xyz, result.label, aligned_origin);
     result.grasp = aligned_grasp.transformed(input_to_aligned.inverse(Eigen::Isometry));
     result.has_grasp = true;
     result.warnings.insert(result.warnings.end(), aligned_grasp.warnings.begin(),
