@@ -6,6 +6,7 @@
 #include "json.h"
 #include "progress_bar.h"
 #include "read_limits_options.h"
+#include "scene_classify.h"
 #include "sensor_origin_options.h"
 
 #include <pcl_grasp/core/errors.h>
@@ -96,6 +97,37 @@ withoutPrefix(const std::string& message, const std::string& path)
   return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
 }
 
+/** --scene: the options that apply to frames, checked, then the scene path. */
+int
+classifyScenes(const std::vector<std::string>& inputs, const std::string& manifest,
+               const std::string& config_path, const std::string& model, const std::string& up,
+               const std::string& format, bool indices, bool quiet,
+               pcl_grasp_apps::SensorOriginOptions& sensor_origin_options,
+               const pcl_grasp::io::ReadLimits& limits, const po::variables_map& vm)
+{
+  if (!manifest.empty() || !vm["units"].defaulted() || !vm["points"].defaulted())
+    throw ParameterError("--manifest, --units and --points do not apply to --scene (frames are "
+                         "point clouds in metres)");
+  if (vm["no-sensor-origin"].as<bool>())
+    throw ParameterError("--no-sensor-origin does not apply to --scene (a frame's camera is at its "
+                         "origin unless --sensor-origin or its VIEWPOINT says otherwise)");
+  sensor_origin_options.validate();
+  pcl_grasp_apps::SceneClassifyOptions options;
+  options.inputs = inputs;
+  options.config_path = config_path;
+  options.model = model;
+  options.format = format;
+  options.indices = indices;
+  options.quiet = quiet;
+  options.limits = limits;
+  if (!vm["up"].defaulted())
+    options.up = pcl_grasp::io::parseUpDirection(up);
+  if (vm.count("sensor-origin"))
+    options.sensor_origin =
+        pcl_grasp::io::parseVector3(vm["sensor-origin"].as<std::string>(), "--sensor-origin");
+  return pcl_grasp_apps::classifyScenes(options, kApp);
+}
+
 int
 run(int argc, char** argv)
 {
@@ -103,7 +135,7 @@ run(int argc, char** argv)
   std::string config_path, model, up = "+Z", units = "m", format = "json", manifest;
   pcl_grasp_apps::SensorOriginOptions sensor_origin_options;
   std::size_t points = 5000;
-  bool quiet = false;
+  bool quiet = false, scene = false, indices = false;
   pcl_grasp::io::ReadLimits limits;
 
   po::options_description visible(
@@ -138,13 +170,24 @@ run(int argc, char** argv)
     ("manifest", po::value(&manifest),
      "take the files, up axes and units from a dataset manifest (TSV); adds \"expected\"")
     ("format", po::value(&format)->default_value(format), "json (one object per line) or table")
-    ("quiet,q", po::bool_switch(&quiet), "no progress bar");
+    ("quiet,q", po::bool_switch(&quiet), "no progress bar")
+    ("scene", po::bool_switch(&scene),
+     "the FILEs are whole depth-camera frames (an organized PCD in the camera's frame, or any "
+     "point cloud with its VIEWPOINT the camera): find the table and every object on it; one "
+     "JSON line per frame (see docs/scenes.md), --up is the table's expected up in the frame")
+    ("indices", po::bool_switch(&indices),
+     "with --scene: each object's point indices (row-major into the frame) in the JSON");
   // clang-format on
   sensor_origin_options.add(visible);
   pcl_grasp_apps::addReadLimitOptions(visible, limits);
   po::variables_map vm;
   if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "input", po::value(&inputs), -1, vm))
     return 0;
+  if (indices && !scene)
+    throw ParameterError("--indices needs --scene");
+  if (scene)
+    return classifyScenes(inputs, manifest, config_path, model, up, format, indices, quiet,
+                          sensor_origin_options, limits, vm);
   if (format != "json" && format != "table")
     throw ParameterError("--format must be json or table, got '" + format + "'");
   if (points == 0 || points > kMaxPoints)

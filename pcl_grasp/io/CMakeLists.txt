@@ -1,5 +1,6 @@
 # pcl_grasp::io: the file readers and writers (PCD, PLY, OBJ, STL, OFF, TSV, JSON), the dataset
-# manifest and the one-call object loader. Above filters because meshes are sampled on load.
+# manifest, the one-call object loader and the frame loader (loadScene). Above filters because
+# meshes are sampled on load.
 pcl_grasp_add_module(io
   SOURCES
     src/dataset_manifest.cpp
@@ -14,6 +15,7 @@ pcl_grasp_add_module(io
     src/ply_reader.cpp
     src/ply_writer.cpp
     src/reader_detail.cpp
+    src/scene_loader.cpp
     src/stl_reader.cpp
     src/tsv_table.cpp
   DEPENDS pcl_grasp_filters pcl_grasp_core)

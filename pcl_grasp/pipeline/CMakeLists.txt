@@ -1,13 +1,16 @@
 # pcl_grasp::pipeline: Pipeline<PointT>, its YAML configuration and registries, and the Classify
-# facade. Sits above every stage module.
+# facade; ScenePipeline<PointT> and ClassifyScene for whole frames. Sits above every stage module.
 pcl_grasp_add_module(pipeline
   SOURCES
     src/classify.cpp
+    src/classify_scene.cpp
     src/filter_stage_registry.cpp
     src/pipeline.cpp
     src/pipeline_config.cpp
     src/result_json.cpp
-  DEPENDS pcl_grasp_grasping pcl_grasp_classifiers pcl_grasp_features pcl_grasp_io
+    src/scene_pipeline.cpp
+    src/scene_result_json.cpp
+  DEPENDS pcl_grasp_segmentation pcl_grasp_grasping pcl_grasp_classifiers pcl_grasp_features pcl_grasp_io
           pcl_grasp_filters pcl_grasp_core yaml-cpp)
 # The source tree's models, the last place defaultConfigPath() looks (after an install's).
 target_compile_definitions(pcl_grasp_pipeline PRIVATE

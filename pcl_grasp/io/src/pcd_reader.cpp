@@ -49,6 +49,8 @@ struct PcdHeader
   std::size_t data_offset = 0;
   std::size_t data_line = 1;
   std::optional<Viewpoint> viewpoint;
+  std::uint64_t width = 0;
+  std::uint64_t height = 1;
 };
 
 /** "VIEWPOINT tx ty tz qw qx qy qz": seven finite numbers, the quaternion of unit length (within
@@ -214,6 +216,8 @@ parseHeader(std::string_view bytes, const std::string& name)
     fail(name, "inconsistent PCD header: WIDTH * HEIGHT = " + std::to_string(width) + " * " +
                    std::to_string(height) + " but POINTS = " + std::to_string(points));
   header.points = points;
+  header.width = width;
+  header.height = height;
   return header;
 }
 
@@ -265,10 +269,11 @@ struct FieldRoles
   int xyz[3] = {-1, -1, -1};
   int normal[3] = {-1, -1, -1};
   int rgb = -1;
+  int label = -1;  // only when asked for (readOrganizedPcd)
 };
 
 FieldRoles
-findRoles(const PcdHeader& header, const std::string& name)
+findRoles(const PcdHeader& header, const std::string& name, bool with_label)
 {
   FieldRoles roles;
   auto find = [&header](const char* field_name) {
@@ -292,7 +297,19 @@ findRoles(const PcdHeader& header, const std::string& name)
     roles.rgb = find("rgba");
   if (roles.rgb >= 0 && header.fields[roles.rgb].size != 4)
     roles.rgb = -1;
+  if (with_label) {
+    roles.label = find("label");
+    if (roles.label >= 0 && header.fields[roles.label].type == 'F')
+      roles.label = -1;
+  }
   return roles;
+}
+
+/** A label field's value: its integer, negative ones and values beyond 32 bits as 0. */
+std::uint32_t
+labelValue(double value)
+{
+  return value >= 0.0 && value <= 4294967295.0 ? static_cast<std::uint32_t>(value) : 0u;
 }
 
 /** Appends one point to geometry from a function giving the first value of field k. */
@@ -308,6 +325,8 @@ appendPoint(Geometry& geometry, const FieldRoles& roles, ValueOf value_of, Color
                                   toFloat(value_of(roles.normal[2])));
   if (roles.rgb >= 0)
     geometry.colors.push_back(unpackColor(color_of(roles.rgb)));
+  if (roles.label >= 0)
+    geometry.labels.push_back(labelValue(value_of(roles.label)));
 }
 
 /** Reserves room for n points; callers pass a count already checked against the data bytes. */
@@ -319,13 +338,15 @@ reservePoints(Geometry& geometry, const FieldRoles& roles, std::size_t n)
     detail::reserveLarge(geometry.normals, n);
   if (roles.rgb >= 0)
     detail::reserveLarge(geometry.colors, n);
+  if (roles.label >= 0)
+    detail::reserveLarge(geometry.labels, n);
 }
 
 /** True when x, y and z are 4-byte floats and nothing else is wanted: a plain copy suffices. */
 bool
 isPlainXyz(const PcdHeader& header, const FieldRoles& roles)
 {
-  if (roles.normal[0] >= 0 || roles.rgb >= 0)
+  if (roles.normal[0] >= 0 || roles.rgb >= 0 || roles.label >= 0)
     return false;
   for (const int k : roles.xyz)
     if (header.fields[k].type != 'F' || header.fields[k].size != 4)
@@ -513,6 +534,8 @@ readCompressed(std::string_view bytes, const PcdHeader& header, const FieldRoles
     geometry.normals.resize(n);
   if (!plain && roles.rgb >= 0)
     geometry.colors.resize(n);
+  if (!plain && roles.label >= 0)
+    geometry.labels.resize(n);
 
   // Where each field's first value goes (one field feeds at most one role).
   enum class Target
@@ -520,7 +543,8 @@ readCompressed(std::string_view bytes, const PcdHeader& header, const FieldRoles
     none,
     point,
     normal,
-    color
+    color,
+    label
   };
   struct FieldTarget
   {
@@ -544,10 +568,13 @@ readCompressed(std::string_view bytes, const PcdHeader& header, const FieldRoles
   }
   if (!plain && roles.rgb >= 0)
     targets[roles.rgb].target = Target::color;
+  if (!plain && roles.label >= 0)
+    targets[roles.label].target = Target::label;
 
   Eigen::Vector3f* points = geometry.points.data();
   Eigen::Vector3f* normals = geometry.normals.data();
   Eigen::Matrix<std::uint8_t, 3, 1>* colors = geometry.colors.data();
+  std::uint32_t* labels = geometry.labels.data();
   // As the buffered reader did: a plain float copy for plain x y z, else the general conversion.
   auto store = [&](const FieldTarget& t, const PcdField& f, std::size_t i, const unsigned char* p) {
     switch (t.target) {
@@ -566,6 +593,9 @@ readCompressed(std::string_view bytes, const PcdHeader& header, const FieldRoles
       colors[i] = unpackColor(bits);
       break;
     }
+    case Target::label:
+      labels[i] = labelValue(loadValue(p, f));
+      break;
     case Target::none:
       break;
     }
@@ -612,11 +642,14 @@ readCompressed(std::string_view bytes, const PcdHeader& header, const FieldRoles
 }
 }  // namespace
 
+namespace
+{
 Geometry
-readPcd(std::string_view bytes, const std::string& name, const ReadLimits& limits)
+readPcdData(std::string_view bytes, const std::string& name, const ReadLimits& limits,
+            bool organized)
 {
   const PcdHeader header = parseHeader(bytes, name);
-  const FieldRoles roles = findRoles(header, name);
+  const FieldRoles roles = findRoles(header, name, organized);
   if (header.points == 0)
     fail(name, "no geometry (the PCD file holds 0 points)");
   Geometry geometry;
@@ -631,10 +664,31 @@ readPcd(std::string_view bytes, const std::string& name, const ReadLimits& limit
     readCompressed(bytes, header, roles, name, limits, geometry);
     break;
   }
-  detail::finalizeGeometry(geometry, name);
+  if (organized) {
+    // Every point where the file has it: the layout is the image's.
+    geometry.width = static_cast<std::uint32_t>(header.width);
+    geometry.height = static_cast<std::uint32_t>(header.height);
+    for (const auto& p : geometry.points)
+      geometry.dropped_non_finite += p.allFinite() ? 0 : 1;
+  }
+  else
+    detail::finalizeGeometry(geometry, name);
   geometry.format = FileFormat::pcd;
   geometry.viewpoint = header.viewpoint;
   return geometry;
+}
+}  // namespace
+
+Geometry
+readPcd(std::string_view bytes, const std::string& name, const ReadLimits& limits)
+{
+  return readPcdData(bytes, name, limits, false);
+}
+
+Geometry
+readOrganizedPcd(std::string_view bytes, const std::string& name, const ReadLimits& limits)
+{
+  return readPcdData(bytes, name, limits, true);
 }
 
 }  // namespace io

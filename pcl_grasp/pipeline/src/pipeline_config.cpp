@@ -3,6 +3,9 @@
 #include <pcl_grasp/features/signature_estimator.h>
 #include <pcl_grasp/pipeline/filter_stage_registry.h>
 #include <pcl_grasp/pipeline/pipeline_config.h>
+#include <pcl_grasp/pipeline/scene_config.h>
+#include <pcl_grasp/segmentation/table_plane_segmentation.h>
+#include <pcl_grasp/segmentation/tabletop_object_extraction.h>
 
 #include <pcl/point_types.h>
 
@@ -266,31 +269,124 @@ installedConfigPath()
       return (prefix / relative).string();
   return (library.parent_path().parent_path() / relative).string();
 }
-}  // namespace
+PipelineConfig
+parseRoot(const YAML::Node& root, const std::string& base_dir, const std::string& source,
+          bool allow_scene);
+
+/** Reads a sub-map of the scene section with its own key prefix in messages ("table.", ...). */
+template <typename Read>
+void
+readSceneSection(const YAML::Node& node, const std::string& key, Read read)
+{
+  if (!node)
+    return;
+  try {
+    StageParameters parameters(node);
+    read(parameters);
+    parameters.finish();
+  }
+  catch (const ConfigError& e) {
+    throw ConfigError(key + "." + e.what());
+  }
+}
+
+std::size_t
+countValue(StageParameters& p, const std::string& key, std::size_t fallback)
+{
+  const unsigned int value =
+      p.get(key, static_cast<unsigned int>(std::min<std::size_t>(fallback, 0xffffffffu)));
+  return static_cast<std::size_t>(value);
+}
+
+std::shared_ptr<const SceneConfig>
+readScene(const YAML::Node& node, const YAML::Node& root, const std::string& base_dir,
+          const std::string& source)
+{
+  auto scene = std::make_shared<SceneConfig>();
+  YAML::Node pipeline;
+  readSection(node, source, "scene", [&](StageParameters& p) {
+    readSceneSection(p.node("table"), "table", [&](StageParameters& t) {
+      TablePlaneSegmentationParameters& table = scene->table;
+      // up: ~ (or no up) leaves it unknown.
+      if (t.node("up"))
+        table.expected_up = t.get("up", Eigen::Vector3f(Eigen::Vector3f::UnitZ()));
+      table.max_tilt_deg = t.get("max_tilt_deg", table.max_tilt_deg);
+      table.distance_threshold_m = t.get("distance_threshold_m", table.distance_threshold_m);
+      table.min_inliers = countValue(t, "min_inliers", table.min_inliers);
+      table.pixel_step = t.get("pixel_step", table.pixel_step);
+      table.angular_threshold_deg = t.get("angular_threshold_deg", table.angular_threshold_deg);
+      table.max_depth_change_factor =
+          t.get("max_depth_change_factor", table.max_depth_change_factor);
+      table.normal_smoothing_size = t.get("normal_smoothing_size", table.normal_smoothing_size);
+      table.connection_distance_m = t.get("connection_distance_m", table.connection_distance_m);
+      table.normal_tolerance_deg = t.get("normal_tolerance_deg", table.normal_tolerance_deg);
+      table.max_iterations = t.get("max_iterations", table.max_iterations);
+      table.max_ransac_points = countValue(t, "max_ransac_points", table.max_ransac_points);
+      table.max_planes = t.get("max_planes", table.max_planes);
+    });
+    readSceneSection(p.node("objects"), "objects", [&](StageParameters& o) {
+      TabletopObjectExtractionParameters& objects = scene->objects;
+      objects.min_height_m = o.get("min_height_m", objects.min_height_m);
+      objects.max_height_m = o.get("max_height_m", objects.max_height_m);
+      objects.cluster_tolerance_m = o.get("cluster_tolerance_m", objects.cluster_tolerance_m);
+      objects.surface_tolerance_m = o.get("surface_tolerance_m", objects.surface_tolerance_m);
+      objects.min_surface_points = countValue(o, "min_surface_points", objects.min_surface_points);
+      objects.min_cluster_points = countValue(o, "min_cluster_points", objects.min_cluster_points);
+      objects.max_cluster_points = countValue(o, "max_cluster_points", objects.max_cluster_points);
+      scene->max_objects = countValue(o, "max_objects", scene->max_objects);
+    });
+    readSceneSection(p.node("collision"), "collision", [&](StageParameters& c) {
+      SceneCollisionCheck::Parameters& collision = scene->collision;
+      scene->check_collisions = c.get("enabled", scene->check_collisions);
+      collision.tolerance = c.get("tolerance_m", collision.tolerance);
+      collision.min_points = countValue(c, "min_points", collision.min_points);
+      collision.shape.approach_margin = c.get("approach_margin_m", collision.shape.approach_margin);
+      collision.shape.opening_clearance =
+          c.get("opening_clearance_m", collision.shape.opening_clearance);
+      collision.shape.fingertip_reach = c.get("fingertip_reach_m", collision.shape.fingertip_reach);
+      collision.shape.finger_thickness =
+          c.get("finger_thickness_m", collision.shape.finger_thickness);
+      collision.shape.palm_thickness = c.get("palm_thickness_m", collision.shape.palm_thickness);
+      scene->obstacle_headroom_m = c.get("headroom_m", scene->obstacle_headroom_m);
+    });
+    scene->max_unorganized_points =
+        countValue(p, "max_unorganized_points", scene->max_unorganized_points);
+    pipeline = p.node("pipeline");
+    if (pipeline && !pipeline.IsMap())
+      throw ConfigError("pipeline: expected a map of top-level keys (filters, grasp, ...)");
+  });
+  // Values out of range, named as the stages name them.
+  try {
+    TablePlaneSegmentation<pcl::PointXYZ>().setParameters(scene->table);
+    TabletopObjectExtraction<pcl::PointXYZ>().setParameters(scene->objects);
+    SceneCollisionCheck{scene->collision};
+    validateSceneConfig(*scene);
+  }
+  catch (const ParameterError& e) {
+    throw ConfigError(configMessage(source, "scene", e.what()));
+  }
+  if (pipeline) {
+    // The file's own keys, those of scene.pipeline replacing them.
+    YAML::Node merged = YAML::Clone(root);
+    merged.remove("scene");
+    for (const auto& entry : pipeline)
+      merged[entry.first.Scalar()] = YAML::Clone(entry.second);
+    scene->object_pipeline = std::make_shared<PipelineConfig>(
+        parseRoot(merged, base_dir, source + " (scene.pipeline)", false));
+  }
+  return scene;
+}
 
 PipelineConfig
-parsePipelineConfig(const std::string& yaml_text, const std::string& base_dir,
-                    const std::string& source)
+parseRoot(const YAML::Node& root, const std::string& base_dir, const std::string& source,
+          bool allow_scene)
 {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  }
-  catch (const YAML::DeepRecursion& e) {
-    // yaml-cpp's own message for this is "bad file".
-    throw ConfigError(source + ": line " + std::to_string(e.mark.line + 1) +
-                      ": nested too deeply (more than " + std::to_string(e.depth() - 1) +
-                      " levels)");
-  }
-  catch (const YAML::Exception& e) {
-    throw ConfigError(source + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
   PipelineConfig config;
   config.source = source;
   if (root.IsNull())
     throw ConfigError(source + ": empty configuration");
   std::string model;
-  YAML::Node filters, alignment, grasp;
+  YAML::Node filters, alignment, grasp, scene;
   bool has_model = false;
   readSection(root, source, "top level", [&](StageParameters& p) {
     filters = p.node("filters");
@@ -304,6 +400,8 @@ parsePipelineConfig(const std::string& yaml_text, const std::string& base_dir,
       has_model = true;
     }
     grasp = p.node("grasp");
+    if (allow_scene)
+      scene = p.node("scene");
     const YAML::Node margin = p.node("rejection_margin");
     if (margin) {
       const double value = p.get("rejection_margin", 0.0);
@@ -339,7 +437,30 @@ parsePipelineConfig(const std::string& yaml_text, const std::string& base_dir,
     while (config.model_folder.size() > 1 && config.model_folder.back() == '/')
       config.model_folder.pop_back();
   }
+  if (scene)
+    config.scene = readScene(scene, root, base_dir, source);
   return config;
+}
+}  // namespace
+
+PipelineConfig
+parsePipelineConfig(const std::string& yaml_text, const std::string& base_dir,
+                    const std::string& source)
+{
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  }
+  catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for this is "bad file".
+    throw ConfigError(source + ": line " + std::to_string(e.mark.line + 1) +
+                      ": nested too deeply (more than " + std::to_string(e.depth() - 1) +
+                      " levels)");
+  }
+  catch (const YAML::Exception& e) {
+    throw ConfigError(source + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  return parseRoot(root, base_dir, source, true);
 }
 
 PipelineConfig

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace pcl_grasp
 {
@@ -73,7 +74,8 @@ struct TablePlaneSegmentationParameters
  * point within distance_threshold_m of it, and, for an organized cloud, in a cell of the
  * table's subsampled pixels), its normal turned towards the sensor (the cloud's sensor_origin_,
  * the camera at the origin of a camera-frame cloud), and its hull is the 2D convex hull
- * (pcl::ConvexHull) of the inliers projected onto it.
+ * (pcl::ConvexHull) of the inliers projected onto it (organized: of each subsampled row's
+ * outermost table pixels, whose hull it is).
  *
  * \code
  * pcl_grasp::TablePlaneSegmentation<pcl::PointXYZRGBA> table;
@@ -142,6 +144,8 @@ private:
   sensor() const;
 
   Parameters parameters_;
+  /** Points whose hull is the table's (found by the segment step). */
+  std::vector<Eigen::Vector3f> hull_candidates_;
 };
 
 }  // namespace pcl_grasp

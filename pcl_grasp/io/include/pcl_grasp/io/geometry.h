@@ -50,6 +50,12 @@ struct Geometry
   /** A PCD file's VIEWPOINT, when it has one (PCL writes "0 0 0 1 0 0 0" when the pose is not
    * known, which reads as an origin of zero). */
   std::optional<Viewpoint> viewpoint;
+  /** readOrganizedPcd only: the file's WIDTH and HEIGHT (points holds width * height entries,
+   * row-major, non-finite ones kept); 0 otherwise. */
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+  /** readOrganizedPcd only: a `label` field's values, one per point, if the file has one. */
+  std::vector<std::uint32_t> labels;
 
   bool isMesh() const { return !triangles.empty(); }
 };

@@ -119,6 +119,18 @@ public:
     return planner_;
   }
 
+  /** The scene the following runs' grasps must fit (GraspPlanner with a GraspScene): its
+   * to_scene maps the frame of the cloud given to run() to the check's frame, and ignore_owner
+   * names the object's own points. nullopt (the default): no scene. Throws ParameterError for a
+   * scene without a check. */
+  void
+  setGraspScene(const std::optional<GraspScene>& scene);
+  const std::optional<GraspScene>&
+  getGraspScene() const
+  {
+    return grasp_scene_;
+  }
+
   /** Farthest a point (or the sensor origin) may lie from the origin, metres. The input is one
    * object in metres; coordinates far beyond this (a cloud in the wrong units, or garbage) would
    * overflow the float squares and cubes of the alignment and the estimators. */
@@ -164,6 +176,7 @@ private:
   std::optional<double> rejection_margin_;
   std::size_t max_input_points_ = PipelineConfig().max_input_points;
   std::shared_ptr<GraspPlanner> planner_;
+  std::optional<GraspScene> grasp_scene_;
 };
 
 }  // namespace pcl_grasp

@@ -6,12 +6,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace pcl_grasp
 {
+struct SceneConfig;
+
 /** One entry of `filters:`: a registered stage type (filter_stage_registry.h), the name it is
  * reported under (timings, messages; default: the type), and its parameters (a YAML map of every
  * other key of the entry). */
@@ -50,6 +53,10 @@ struct PipelineConfig
   std::optional<double> rejection_margin;
   /** Most points Pipeline::run accepts in one cloud (InputError beyond it); >= 1. */
   std::size_t max_input_points = 10'000'000;
+  /** The `scene:` section (ScenePipeline: table, objects, collision check, and the object
+   * pipeline for a frame's objects); null when the file has none (ScenePipeline then uses
+   * SceneConfig's defaults and this configuration as the object pipeline). */
+  std::shared_ptr<const SceneConfig> scene;
   /** The file it came from (or the name given to parsePipelineConfig), for messages. */
   std::string source = "<config>";
 

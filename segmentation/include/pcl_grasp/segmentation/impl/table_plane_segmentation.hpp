@@ -256,18 +256,45 @@ TablePlaneSegmentation<PointT>::segmentOrganized(TablePlane& table)
     if (keep_label[label])
       for (const int k : parts[label].indices)
         in_table[k] = 1;
+  // The hull's candidates: each row's outermost table pixels. An image row is a straight line on
+  // the plane (a perspective view maps lines to lines, and keeps convexity on the side of the
+  // horizon the table is seen on), so the hull of these is the hull of every table pixel.
+  hull_candidates_.clear();
+  for (unsigned v = 0; v < small_height; ++v) {
+    int first = -1, last = -1;
+    for (unsigned u = 0; u < small_width; ++u)
+      if (in_table[static_cast<std::size_t>(v) * small_width + u]) {
+        if (first < 0)
+          first = static_cast<int>(u);
+        last = static_cast<int>(u);
+      }
+    if (first >= 0) {
+      hull_candidates_.push_back(
+          (*small)[static_cast<std::size_t>(v) * small_width + first].getVector3fMap());
+      if (last != first)
+        hull_candidates_.push_back(
+            (*small)[static_cast<std::size_t>(v) * small_width + last].getVector3fMap());
+    }
+  }
 
-  // Every pixel whose cell is the table's and which lies near the plane.
+  // Every pixel whose cell is the table's and which lies near the plane (the last cell of a row
+  // or column also holds the pixels beyond the subsampled image's edge).
+  table.inliers.reserve(static_cast<std::size_t>(width) * height / 2);
+  const Eigen::Vector3f normal = chosen.head<3>();
   for (unsigned v = 0; v < height; ++v) {
     const std::size_t small_row = static_cast<std::size_t>(std::min(v / step, small_height - 1)) *
                                   small_width;
-    for (unsigned u = 0; u < width; ++u) {
-      if (!in_table[small_row + std::min(u / step, small_width - 1)])
+    const std::size_t row = static_cast<std::size_t>(v) * width;
+    for (unsigned cell = 0; cell < small_width; ++cell) {
+      if (!in_table[small_row + cell])
         continue;
-      const std::size_t index = static_cast<std::size_t>(v) * width + u;
-      const Eigen::Vector3f p = (*input_)[index].getVector3fMap();
-      if (p.allFinite() && std::abs(chosen.head<3>().dot(p) + chosen[3]) <= threshold)
-        table.inliers.push_back(static_cast<pcl::index_t>(index));
+      const unsigned u_end = cell + 1 == small_width ? width : (cell + 1) * step;
+      for (unsigned u = cell * step; u < u_end; ++u) {
+        const Eigen::Vector3f p = (*input_)[row + u].getVector3fMap();
+        // NaN fails the comparison.
+        if (std::abs(normal.dot(p) + chosen[3]) <= threshold)
+          table.inliers.push_back(static_cast<pcl::index_t>(row + u));
+      }
     }
   }
   if (table.inliers.size() < parameters_.min_inliers) {
@@ -380,6 +407,12 @@ TablePlaneSegmentation<PointT>::segmentUnorganized(TablePlane& table)
   }
   table.coefficients = refit(table.inliers, chosen);
   table.found = true;
+  // A subset bounds qhull's cost on a huge table.
+  constexpr std::size_t kMaxHullPoints = 20000;
+  const std::size_t stride = std::max<std::size_t>(1, table.inliers.size() / kMaxHullPoints);
+  hull_candidates_.clear();
+  for (std::size_t k = 0; k < table.inliers.size(); k += stride)
+    hull_candidates_.push_back((*input_)[table.inliers[k]].getVector3fMap());
 }
 
 template <typename PointT>
@@ -387,17 +420,30 @@ Eigen::Vector4f
 TablePlaneSegmentation<PointT>::refit(const pcl::Indices& indices,
                                       const Eigen::Vector4f& reference) const
 {
-  // In doubles about the mean: a table a metre away keeps its digits.
+  // One pass of sums in doubles about a point of the table (a table a metre away keeps its
+  // digits); the covariance is then the sums' central moments.
   const auto fit = [this](const pcl::Indices& subset, const Eigen::Vector4f& turn_like) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto i : subset)
-      mean += (*input_)[i].getVector3fMap().template cast<double>();
-    mean /= static_cast<double>(subset.size());
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    const Eigen::Vector3d origin = (*input_)[subset.front()].getVector3fMap().template cast<double>();
+    double sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
     for (const auto i : subset) {
-      const Eigen::Vector3d d = (*input_)[i].getVector3fMap().template cast<double>() - mean;
-      covariance += d * d.transpose();
+      const Eigen::Vector3f& p = (*input_)[i].getVector3fMap();
+      const double x = p.x() - origin.x(), y = p.y() - origin.y(), z = p.z() - origin.z();
+      sx += x;
+      sy += y;
+      sz += z;
+      sxx += x * x;
+      sxy += x * y;
+      sxz += x * z;
+      syy += y * y;
+      syz += y * z;
+      szz += z * z;
     }
+    const double n = static_cast<double>(subset.size());
+    const Eigen::Vector3d mean(sx / n, sy / n, sz / n);
+    Eigen::Matrix3d covariance;
+    covariance << sxx - sx * mean.x(), sxy - sx * mean.y(), sxz - sx * mean.z(),  //
+        sxy - sx * mean.y(), syy - sy * mean.y(), syz - sy * mean.z(),            //
+        sxz - sx * mean.z(), syz - sy * mean.z(), szz - sz * mean.z();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
     Eigen::Vector3d normal = solver.eigenvectors().col(0);
     if (!normal.allFinite())
@@ -406,7 +452,7 @@ TablePlaneSegmentation<PointT>::refit(const pcl::Indices& indices,
       normal = -normal;
     Eigen::Vector4f plane;
     plane.head<3>() = normal.cast<float>();
-    plane[3] = static_cast<float>(-normal.dot(mean));
+    plane[3] = static_cast<float>(-normal.dot(mean + origin));
     return plane;
   };
   const Eigen::Vector4f first = fit(indices, reference);
@@ -417,9 +463,14 @@ TablePlaneSegmentation<PointT>::refit(const pcl::Indices& indices,
   for (std::size_t k = 0; k < indices.size(); ++k)
     distances[k] =
         std::abs(first.head<3>().dot((*input_)[indices[k]].getVector3fMap()) + first[3]);
-  std::vector<float> sorted = distances;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const float limit = std::max(3.f * 1.4826f * sorted[sorted.size() / 2], 1e-5f);
+  // The median of at most 20000 of them (evenly spaced through the inliers) is as good.
+  const std::size_t stride = std::max<std::size_t>(1, distances.size() / 20000);
+  std::vector<float> sample;
+  sample.reserve(distances.size() / stride + 1);
+  for (std::size_t k = 0; k < distances.size(); k += stride)
+    sample.push_back(distances[k]);
+  std::nth_element(sample.begin(), sample.begin() + sample.size() / 2, sample.end());
+  const float limit = std::max(3.f * 1.4826f * sample[sample.size() / 2], 1e-5f);
   pcl::Indices core;
   core.reserve(indices.size());
   for (std::size_t k = 0; k < indices.size(); ++k)
@@ -432,15 +483,10 @@ template <typename PointT>
 void
 TablePlaneSegmentation<PointT>::computeHull(TablePlane& table) const
 {
-  // A subset bounds qhull's cost on a huge table; the hull of every k-th inlier differs from the
-  // whole one by at most the spacing of the points kept.
-  constexpr std::size_t kMaxHullPoints = 20000;
-  const std::size_t stride = std::max<std::size_t>(1, table.inliers.size() / kMaxHullPoints);
   auto projected = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  projected->reserve(table.inliers.size() / stride + 1);
+  projected->reserve(hull_candidates_.size());
   const Eigen::Vector3f normal = table.normal();
-  for (std::size_t k = 0; k < table.inliers.size(); k += stride) {
-    const Eigen::Vector3f p = (*input_)[table.inliers[k]].getVector3fMap();
+  for (const auto& p : hull_candidates_) {
     pcl::PointXYZ q;
     q.getVector3fMap() = p - table.height(p) * normal;
     projected->push_back(q);

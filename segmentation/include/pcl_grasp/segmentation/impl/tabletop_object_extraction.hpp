@@ -144,7 +144,9 @@ TabletopObjectExtraction<PointT>::extractAboveTable()
   pcl::PointIndices inside;
   prism.segment(inside);
   above_ = std::move(inside.indices);
-  std::sort(above_.begin(), above_.end());
+  // The prism keeps the candidates' (ascending) order; sorted in case a version does not.
+  if (!std::is_sorted(above_.begin(), above_.end()))
+    std::sort(above_.begin(), above_.end());
 }
 
 template <typename PointT>

@@ -191,6 +191,15 @@ Pipeline<PointT>::setMaxInputPoints(std::size_t max_input_points)
 
 template <typename PointT>
 void
+Pipeline<PointT>::setGraspScene(const std::optional<GraspScene>& scene)
+{
+  if (scene && !scene->check)
+    throw ParameterError(std::string(getClassName()) + ": setGraspScene: a scene without a check");
+  grasp_scene_ = scene;
+}
+
+template <typename PointT>
+void
 Pipeline<PointT>::setGraspPlanner(const std::shared_ptr<GraspPlanner>& planner)
 {
   if (!planner)
@@ -344,7 +353,14 @@ Pipeline<PointT>::run(const typename PointCloud::ConstPtr& cloud,
 
   start = Clock::now();
   try {
-    const Grasp aligned_grasp = planner_->plan(aligned_xyz, result.label, aligned_origin);
+    GraspScene scene;
+    if (grasp_scene_) {
+      // The caller's scene is in the input frame's terms; the planner works in the aligned one.
+      scene = *grasp_scene_;
+      const Eigen::Affine3f aligned_to_input = input_to_aligned.inverse(Eigen::Isometry);
+      scene.to_scene = grasp_scene_->to_scene * Eigen::Isometry3f(aligned_to_input.matrix());
+    }
+    const Grasp aligned_grasp = planner_->plan(aligned_xyz, result.label, aligned_origin, scene);
     result.grasp = aligned_grasp.transformed(input_to_aligned.inverse(Eigen::Isometry));
     result.has_grasp = true;
     result.warnings.insert(result.warnings.end(), aligned_grasp.warnings.begin(),
