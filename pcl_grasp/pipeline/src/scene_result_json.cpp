@@ -82,8 +82,9 @@ sceneResultJson(const SceneResult& result, const SceneJsonContext& context)
   out += "\"table\":";
   if (result.table.found) {
     const Eigen::Vector4f& c = result.table.coefficients;
-    out += "{\"coefficients\":[" + jsonNumber(c[0]) + "," + jsonNumber(c[1]) + "," +
-           jsonNumber(c[2]) + "," + jsonNumber(c[3]) +
+    // Nine digits: a float's own, so that the plane read back is the plane found.
+    out += "{\"coefficients\":[" + jsonNumber(c[0], 9) + "," + jsonNumber(c[1], 9) + "," +
+           jsonNumber(c[2], 9) + "," + jsonNumber(c[3], 9) +
            "],\"inliers\":" + std::to_string(result.table.inliers.size()) + ",\"hull\":[";
     for (std::size_t i = 0; i < result.table.hull.size(); ++i)
       out += (i ? "," : "") + vectorJson(result.table.hull[i]);
