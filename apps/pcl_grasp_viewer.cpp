@@ -4,6 +4,7 @@
 #include "command_line.h"
 #include "input_files.h"
 #include "read_limits_options.h"
+#include "scene_view.h"
 #include "sensor_origin_options.h"
 
 #include <pcl_grasp/core/errors.h>
@@ -292,6 +293,40 @@ drawConfusion(const std::string& path, const std::string& select, const std::str
   return 0;
 }
 
+/** --scene: one frame drawn by SceneFigure. */
+int
+drawScene(const std::vector<std::string>& inputs, const std::string& output,
+          const std::string& config_path, const std::string& model, const std::string& up,
+          bool other_mode, const std::optional<int>& width, const std::optional<int>& height,
+          bool show_timings, pcl_grasp_apps::SensorOriginOptions& sensor_origin,
+          const pcl_grasp::io::ReadLimits& limits, const po::variables_map& vm)
+{
+  if (other_mode)
+    throw ParameterError("--scene draws one frame; it cannot be combined with --sheet, "
+                         "--confusion, --result or --check");
+  if (inputs.size() != 1)
+    throw ParameterError(inputs.empty() ? "no frame file given (see --help)"
+                                        : "one frame at a time with --scene");
+  if (vm["no-sensor-origin"].as<bool>())
+    throw ParameterError("--no-sensor-origin does not apply to --scene");
+  sensor_origin.validate();
+  pcl_grasp_apps::SceneViewOptions options;
+  options.file = inputs.front();
+  options.output = output;
+  options.config_path = config_path;
+  options.model = model;
+  if (!vm["up"].defaulted())
+    options.up = pcl_grasp::io::parseUpDirection(up);
+  if (vm.count("sensor-origin"))
+    options.sensor_origin =
+        pcl_grasp::io::parseVector3(vm["sensor-origin"].as<std::string>(), "--sensor-origin");
+  options.panel_width = width;
+  options.panel_height = height;
+  options.show_timings = show_timings;
+  options.limits = limits;
+  return pcl_grasp_apps::drawSceneFigure(options, kApp);
+}
+
 int
 run(int argc, char** argv)
 {
@@ -300,7 +335,7 @@ run(int argc, char** argv)
                                           select, view = "perspective", check;
   std::size_t points = 5000;
   int columns = 0;
-  bool sheet = false, no_timings = false;
+  bool sheet = false, no_timings = false, scene = false;
   pcl_grasp::io::ReadLimits limits;
 
   po::options_description visible(
@@ -343,6 +378,10 @@ run(int argc, char** argv)
      "--check after FILE, or write --check=MESH). Draws the two contacts (c0, c1), their "
      "normals, and the verdict in the caption")
     ("sheet", po::bool_switch(&sheet), "draw a sheet of all FILEs (or of the manifest's objects)")
+    ("scene", po::bool_switch(&scene),
+     "FILE is a whole depth-camera frame: the frame from the camera (its colours, else shaded "
+     "by depth) with each object outlined in its colour, its class and its grasp, beside the "
+     "table from above (docs/scenes.md); --up is the table's expected up in the frame")
     ("manifest", po::value(&manifest),
      "with --sheet: a dataset manifest (TSV) giving true labels, units and up axes; without "
      "FILEs every object of it is drawn")
@@ -393,6 +432,10 @@ run(int argc, char** argv)
   }
   checkOutput(output);
 
+  if (scene)
+    return drawScene(inputs, output, config_path, model, up,
+                     sheet || confusion_mode || !result.empty() || vm.count("check") > 0, width,
+                     height, !no_timings, runner.sensor_origin, limits, vm);
   if (confusion_mode) {
     if (!inputs.empty())
       throw ParameterError("--confusion takes no FILE arguments");

@@ -12,6 +12,7 @@ pcl_grasp_add_module(render
     src/object_figure.cpp
     src/object_figure_data.cpp
     src/object_sheet.cpp
+    src/scene_figure.cpp
     src/scene_painter.cpp
   DEPENDS pcl_grasp_pipeline pcl_grasp_grasping pcl_grasp_features pcl_grasp_core ${OpenCV_LIBS})
 target_include_directories(pcl_grasp_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
