@@ -61,7 +61,9 @@ struct TablePlaneSegmentationParameters
  *
  * - organized clouds (a depth camera's frame): the image is subsampled every pixel_step rows and
  *   columns, its normals estimated from integral images (pcl::IntegralImageNormalEstimation,
- *   AVERAGE_3D_GRADIENT), its planar regions grown by pcl::OrganizedMultiPlaneSegmentation; the
+ *   AVERAGE_3D_GRADIENT, in the camera's frame: a cloud in another frame gives the camera's pose
+ *   in sensor_origin_ and sensor_orientation_, as PCL's drivers and VirtualScanner do), its
+ *   planar regions grown by pcl::OrganizedMultiPlaneSegmentation; the
  *   table is then every subsampled pixel within distance_threshold_m of the chosen region's plane
  *   (and facing its way, within normal_tolerance_deg) and connected to the region in the image (pcl::OrganizedConnectedComponentSegmentation with
  *   a pcl::EuclideanClusterComparator of connection_distance_m): objects cut a table into
@@ -142,6 +144,8 @@ private:
   computeHull(TablePlane& table) const;
   Eigen::Vector3f
   sensor() const;
+  Eigen::Matrix3f
+  sensorRotation() const;
 
   Parameters parameters_;
   /** Points whose hull is the table's (found by the segment step). */

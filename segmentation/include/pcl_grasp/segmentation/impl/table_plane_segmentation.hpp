@@ -114,6 +114,15 @@ TablePlaneSegmentation<PointT>::sensor() const
 }
 
 template <typename PointT>
+Eigen::Matrix3f
+TablePlaneSegmentation<PointT>::sensorRotation() const
+{
+  const Eigen::Quaternionf q = input_->sensor_orientation_;
+  return q.coeffs().allFinite() && q.norm() > 0.f ? q.normalized().toRotationMatrix()
+                                                 : Eigen::Matrix3f::Identity();
+}
+
+template <typename PointT>
 bool
 TablePlaneSegmentation<PointT>::qualifies(const Eigen::Vector4f& plane, std::string& why) const
 {
@@ -165,13 +174,24 @@ TablePlaneSegmentation<PointT>::segmentOrganized(TablePlane& table)
           p.getVector3fMap();
     }
 
+  // The normals and the regions are found in the camera's own frame: the integral images take z
+  // for the depth. A cloud in another frame says where its camera is (sensor_origin_,
+  // sensor_orientation_, as PCL's drivers set them).
+  const Eigen::Matrix3f rotation = sensorRotation();
+  const bool camera_frame = sensor_position.isZero(0.f) && rotation.isIdentity(0.f);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr in_camera = small;
+  if (!camera_frame) {
+    in_camera = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(*small);
+    for (auto& p : *in_camera)
+      p.getVector3fMap() = rotation.transpose() * (p.getVector3fMap() - sensor_position);
+  }
   auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
   pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
   estimation.setNormalEstimationMethod(estimation.AVERAGE_3D_GRADIENT);
   estimation.setMaxDepthChangeFactor(parameters_.max_depth_change_factor);
   estimation.setNormalSmoothingSize(parameters_.normal_smoothing_size);
-  estimation.setViewPoint(sensor_position.x(), sensor_position.y(), sensor_position.z());
-  estimation.setInputCloud(small);
+  estimation.setViewPoint(0.f, 0.f, 0.f);
+  estimation.setInputCloud(in_camera);
   estimation.compute(*normals);
 
   const std::size_t cell_area = static_cast<std::size_t>(step) * step;
@@ -181,7 +201,7 @@ TablePlaneSegmentation<PointT>::segmentOrganized(TablePlane& table)
   planes.setAngularThreshold(table_plane_detail::degToRad(parameters_.angular_threshold_deg));
   planes.setDistanceThreshold(parameters_.distance_threshold_m);
   planes.setInputNormals(normals);
-  planes.setInputCloud(small);
+  planes.setInputCloud(in_camera);
   std::vector<pcl::ModelCoefficients> coefficients;
   std::vector<pcl::PointIndices> region_inliers;
   planes.segment(coefficients, region_inliers);
@@ -196,6 +216,11 @@ TablePlaneSegmentation<PointT>::segmentOrganized(TablePlane& table)
       continue;
     Eigen::Vector4f plane(coefficients[i].values[0], coefficients[i].values[1],
                           coefficients[i].values[2], coefficients[i].values[3]);
+    if (!camera_frame) {
+      // n . (R^T (p - o)) + d = (R n) . p - (R n) . o + d
+      const Eigen::Vector3f n = rotation * plane.head<3>();
+      plane = Eigen::Vector4f(n.x(), n.y(), n.z(), plane[3] - n.dot(sensor_position));
+    }
     if (!orientTowards(plane, sensor_position))
       continue;
     oriented[i] = plane;
@@ -234,7 +259,7 @@ TablePlaneSegmentation<PointT>::segmentOrganized(TablePlane& table)
       std::cos(table_plane_detail::degToRad(parameters_.normal_tolerance_deg));
   for (std::size_t k = 0; k < small->size(); ++k) {
     const Eigen::Vector3f p = (*small)[k].getVector3fMap();
-    const Eigen::Vector3f n = (*normals)[k].getNormalVector3fMap();
+    const Eigen::Vector3f n = rotation * (*normals)[k].getNormalVector3fMap();
     if (p.allFinite() && std::abs(chosen.head<3>().dot(p) + chosen[3]) <= threshold &&
         (!n.allFinite() || std::abs(n.dot(chosen.head<3>())) >= normal_cosine))
       (*near_plane)[k].getVector3fMap() = p;
