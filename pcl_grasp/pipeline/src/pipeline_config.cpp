@@ -387,6 +387,7 @@ parseRoot(const YAML::Node& root, const std::string& base_dir, const std::string
     throw ConfigError(source + ": empty configuration");
   std::string model;
   YAML::Node filters, alignment, grasp, scene;
+  bool has_scene = false;  // a default-constructed node tests true
   bool has_model = false;
   readSection(root, source, "top level", [&](StageParameters& p) {
     filters = p.node("filters");
@@ -400,8 +401,10 @@ parseRoot(const YAML::Node& root, const std::string& base_dir, const std::string
       has_model = true;
     }
     grasp = p.node("grasp");
-    if (allow_scene)
+    if (allow_scene) {
       scene = p.node("scene");
+      has_scene = static_cast<bool>(scene);
+    }
     const YAML::Node margin = p.node("rejection_margin");
     if (margin) {
       const double value = p.get("rejection_margin", 0.0);
@@ -437,7 +440,7 @@ parseRoot(const YAML::Node& root, const std::string& base_dir, const std::string
     while (config.model_folder.size() > 1 && config.model_folder.back() == '/')
       config.model_folder.pop_back();
   }
-  if (scene)
+  if (has_scene)
     config.scene = readScene(scene, root, base_dir, source);
   return config;
 }
