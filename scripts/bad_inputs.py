@@ -20,6 +20,7 @@ temporary folder). --check only checks (the default when --markdown is not given
 writes the inputs into DIR and leaves them there, to reproduce a failure by hand.
 Python 3 standard library only."""
 import argparse
+import array
 import math
 import os
 import random
@@ -37,7 +38,7 @@ APP = "pcl_grasp_classify"
 TIME_LIMIT_S = 10.0
 KILL_AFTER_S = 60.0
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-TOTALS_LINE = re.compile(r"^%s: \d+ files, \d+ ok, \d+ failed(; .*)?$" % APP)
+TOTALS_LINE = re.compile(r"^%s: \d+ (files|frames), \d+ ok, \d+ failed(; .*)?$" % APP)
 CRASH_PATTERNS = ("Sanitizer", "runtime error:", "terminate called", "Aborted", "core dumped",
                   "Segmentation fault", "stack-overflow", "std::bad_alloc", "Assertion")
 
@@ -110,6 +111,29 @@ def pcd_ascii(points, declared=None):
 def pcd_binary(points, declared=None):
     return pcd_header(len(points), "binary", declared) + b"".join(
         struct.pack("<3f", *p) for p in points)
+
+
+def pcd_organized(width, height, points):
+    """A binary organized PCD (x y z), points row-major, NaN allowed."""
+    header = ("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+              "WIDTH %d\nHEIGHT %d\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS %d\nDATA binary\n"
+              % (width, height, width * height)).encode()
+    return header + array.array("f", [v for p in points for v in p]).tobytes()
+
+
+def kinect_table(width=160, height=120, objects=False):
+    """A camera-frame frame of a table 0.6 m away seen as a Kinect sees one (normal (0, -0.82,
+    -0.57), +Y down), optionally with a box standing on it; f = 1.64 width."""
+    f = 1.64 * width
+    points = []
+    for v in range(height):
+        for u in range(width):
+            a, b = (u - 0.5 * width) / f, (v - 0.5 * height) / f
+            depth = 0.6 / (0.57 + 0.82 * b) if 0.57 + 0.82 * b > 0.05 else float("nan")
+            if objects and abs(a) < 0.06 and abs(b) < 0.06:
+                depth -= 0.08
+            points.append((a * depth, b * depth, depth))
+    return points
 
 
 def lzf_literal(data):
@@ -366,6 +390,49 @@ def make_cases(tmp, build_dir):
     item = "bottle_side, "
     big += item * ((10 * 2 ** 20 - len(big)) // len(item)) + "bottle_side]\n"
     config_case("10 MiB configuration file", "big.yaml", big, [])
+
+    # Whole frames (--scene): no table or no object is a result with a warning, not an error.
+    nan = float("nan")
+    add("scene", "640 x 480 frame of only NaN", write("scene/nan.pcd",
+        pcd_organized(640, 480, [(nan, nan, nan)] * (640 * 480))), ["--scene"],
+        expect_ok=True, warning="no table: the frame has no finite point")
+    rng = random.Random(5)
+    blob = [(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(0.5, 1.5))
+            for _ in range(160 * 120)]
+    add("scene", "frame without a plane (random points)",
+        write("scene/no_plane.pcd", pcd_organized(160, 120, blob)), ["--scene"],
+        expect_ok=True, warning="no table: ")
+    add("scene", "table without any object", write("scene/empty_table.pcd",
+        pcd_organized(160, 120, kinect_table())), ["--scene"], expect_ok=True,
+        warning="no object on the table")
+    # A plane through the camera: one image row sees all of it, edge-on.
+    edge = [(nan, nan, nan)] * (160 * 120)
+    for u in range(160):
+        for depth in (0.8,):
+            edge[60 * 160 + u] = ((u - 80) / 262.4 * depth, 0.0, depth)
+    add("scene", "a plane seen edge-on (one image row)",
+        write("scene/edge_on.pcd", pcd_organized(160, 120, edge)), ["--scene"], expect_ok=True,
+        warning="no table: ")
+    wall = [((u - 80) / 262.4, (v - 60) / 262.4, 1.0) for v in range(120) for u in range(160)]
+    add("scene", "a wall facing the camera, no table", write("scene/wall.pcd",
+        pcd_organized(160, 120, wall)), ["--scene"], expect_ok=True,
+        warning="none within 45 deg of the expected up")
+    table = kinect_table(objects=True)
+    frame = pcd_organized(160, 120, table)
+    add("scene", "truncated frame", write("scene/truncated.pcd", frame[:len(frame) // 2]),
+        ["--scene"], ["declares"])
+    add("scene", "a mesh given as a frame", valid_ply, ["--scene"], [valid_ply, "faces"])
+    # 10 million points, unorganized: over scene max_unorganized_points, refused before any work.
+    big = os.path.join(tmp, "scene", "ten_million.pcd")
+    n = 10000000
+    with open(big, "wb") as f:
+        f.write(pcd_header(n, "binary"))
+        pattern = array.array("f", [v for i in range(1000) for v in (0.001 * i, 0.0, 1.0)])
+        block = pattern.tobytes() * 100
+        for _ in range(n // 100000):
+            f.write(block)
+    add("scene", "10 million points, unorganized", big, ["--scene"],
+        [big, "max_unorganized_points"])
 
     # Not a file.
     missing = os.path.join(tmp, "missing", "mug.ply")

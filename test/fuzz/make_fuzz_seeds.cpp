@@ -10,8 +10,11 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <utility>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -319,6 +322,62 @@ writePipelineSeeds(const fs::path& out)
   }
 }
 
+/** A small frame for fuzz_scene: a camera looking down at a table 0.6 m away, seen as a Kinect
+ * sees one (its normal (0, -0.82, -0.57) in the camera frame, +Y down), with a box on it: an
+ * organized width x height image (pinhole f = 2 width). */
+pcl::PointCloud<pcl::PointXYZRGBA>
+tableFrame(unsigned width, unsigned height)
+{
+  pcl::PointCloud<pcl::PointXYZRGBA> cloud(width, height);
+  const float f = 2.f * static_cast<float>(width);
+  for (unsigned v = 0; v < height; ++v)
+    for (unsigned u = 0; u < width; ++u) {
+      auto& p = cloud.at(u, v);
+      const float a = (u - 0.5f * width) / f, b = (v - 0.5f * height) / f;
+      // The table (its far end, at the image's top, deeper), a box 8 cm in front of it.
+      float depth = 0.6f / (0.57f + 0.82f * b);
+      if (std::abs(a) < 0.08f && std::abs(b) < 0.08f)
+        depth -= 0.08f;
+      if (u % 13 == 7 && v % 11 == 5)
+        depth = std::numeric_limits<float>::quiet_NaN();
+      p.x = a * depth;
+      p.y = b * depth;
+      p.z = depth;
+      p.r = static_cast<std::uint8_t>(u);
+      p.g = static_cast<std::uint8_t>(v);
+      p.b = 128;
+      p.a = 255;
+    }
+  cloud.is_dense = false;
+  return cloud;
+}
+
+void
+writeSceneSeeds(const fs::path& out)
+{
+  const Seeds seeds{out / "fuzz_scene"};
+  const fs::path tmp = seeds.folder / ".tmp.pcd";
+  pcl::PCDWriter writer;
+  for (const auto& [width, height] : {std::pair<unsigned, unsigned>{64, 48}, {96, 72}}) {
+    const auto frame = tableFrame(width, height);
+    const std::string stem = "frame" + std::to_string(width);
+    writer.writeBinaryCompressed(tmp.string(), frame);
+    seeds.write(stem + "_compressed.pcd.bin", std::string(1, '\0') + readText(tmp));
+    writer.writeBinary(tmp.string(), frame);
+    seeds.write(stem + "_binary.pcd.bin", std::string(1, '\0') + readText(tmp));
+    std::string raw;
+    raw += static_cast<char>(1);
+    raw += static_cast<char>(width - 1);
+    for (const auto& p : frame)
+      for (float value : {p.x, p.y, p.z})
+        append(raw, value);
+    seeds.write(stem + "_raw.bin", raw);
+    raw[0] = 3;  // unorganized
+    seeds.write(stem + "_raw_unorganized.bin", raw);
+  }
+  fs::remove(tmp);
+}
+
 void
 writeModelSeeds(const fs::path& out, const fs::path& source_dir)
 {
@@ -403,6 +462,7 @@ main(int argc, char** argv)
     const fs::path out(argv[1]);
     writeGeometrySeeds(out);
     writePipelineSeeds(out);
+    writeSceneSeeds(out);
     writeModelSeeds(out, PCL_GRASP_SOURCE_DIR);
     writeRecordSeeds(out);
   }

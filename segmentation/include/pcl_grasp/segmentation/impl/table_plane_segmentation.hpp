@@ -11,6 +11,7 @@
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
+#include <pcl/search/search.h>
 #include <pcl/segmentation/euclidean_cluster_comparator.h>
 #include <pcl/segmentation/organized_connected_component_segmentation.h>
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
@@ -56,6 +57,31 @@ orientTowards(Eigen::Vector4f& plane, const Eigen::Vector3f& sensor)
     plane = -plane;
   return true;
 }
+
+/** The search pcl::Feature makes every estimator set up: the integral-image normals never search,
+ * and the default for an organized cloud (pcl::search::OrganizedNeighbor) estimates a projection
+ * matrix on every call, and complains on stderr about a cloud that is not a camera's. */
+class UnusedSearch : public pcl::search::Search<pcl::PointXYZ>
+{
+public:
+  UnusedSearch() : pcl::search::Search<pcl::PointXYZ>("UnusedSearch") {}
+  int
+  nearestKSearch(const pcl::PointXYZ&, int, pcl::Indices& indices,
+                 std::vector<float>& distances) const override
+  {
+    indices.clear();
+    distances.clear();
+    return 0;
+  }
+  int
+  radiusSearch(const pcl::PointXYZ&, double, pcl::Indices& indices, std::vector<float>& distances,
+               unsigned int = 0) const override
+  {
+    indices.clear();
+    distances.clear();
+    return 0;
+  }
+};
 
 /** Smallest organized image the integral-image normals are run on, pixels per side. */
 constexpr unsigned kMinOrganizedSide = 8;
@@ -191,6 +217,7 @@ TablePlaneSegmentation<PointT>::segmentOrganized(TablePlane& table)
   estimation.setMaxDepthChangeFactor(parameters_.max_depth_change_factor);
   estimation.setNormalSmoothingSize(parameters_.normal_smoothing_size);
   estimation.setViewPoint(0.f, 0.f, 0.f);
+  estimation.setSearchMethod(std::make_shared<table_plane_detail::UnusedSearch>());
   estimation.setInputCloud(in_camera);
   estimation.compute(*normals);
 
