@@ -11,7 +11,7 @@
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/io/dataset_manifest.h>
 #include <pcl_grasp/io/load_options.h>
-#include <pcl_grasp/io/object_loader.h>
+#include <pcl_grasp/pipeline/file_classification.h>
 #include <pcl_grasp/pipeline/pipeline.h>
 #include <pcl_grasp/pipeline/pipeline_config.h>
 #include <pcl_grasp/pipeline/result_json.h>
@@ -153,7 +153,7 @@ run(int argc, char** argv)
     throw ParameterError("no input files given (see --help)");
   if (!inputs.empty() && !manifest.empty())
     throw ParameterError("--manifest takes no FILE arguments");
-  sensor_origin_options.validate();
+  const pcl_grasp::SensorOriginPolicy sensor_policy = sensor_origin_options.policy();
 
   pcl_grasp::io::LoadOptions load;
   load.mesh_points = points;
@@ -202,15 +202,11 @@ run(int argc, char** argv)
       pcl_grasp::UprightAlignmentParameters alignment = config.alignment;
       alignment.up = job.up;
       pipeline.setAlignment(alignment);
-      pcl_grasp::io::LoadReport report;
-      const auto cloud = pcl_grasp::io::loadObject<pcl::PointXYZ>(job.path, load, &report);
-      const auto sensor = sensor_origin_options.choose(*cloud, job.scale_to_m);
-      pcl_grasp::PipelineResult result = pipeline.run(cloud, sensor.origin);
-      if (report.dropped_non_finite > 0)
-        result.warnings.insert(result.warnings.begin(),
-                               std::to_string(report.dropped_non_finite) +
-                                   " points with a NaN or infinite coordinate were dropped");
-      const pcl_grasp::ResultJsonContext context{job.name, job.expected, sensor.source};
+      const pcl_grasp::FileClassification classified =
+          pcl_grasp::classifyFile(pipeline, job.path, load, sensor_policy);
+      const pcl_grasp::PipelineResult& result = classified.result;
+      const pcl_grasp::ResultJsonContext context{job.name, job.expected,
+                                                 classified.sensor_origin_source};
       std::cout << (format == "json" ? pcl_grasp::resultJson(result, context)
                                      : tableRow(file, result))
                 << '\n';

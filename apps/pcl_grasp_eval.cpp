@@ -244,8 +244,8 @@ main(int argc, char** argv)
         "quiet,q", po::bool_switch(&quiet), "no progress bars");
     pcl_grasp_apps::addViewOptions(options, view_parameters, preprocessing);
     // The camera position matters to the signatures that use a viewpoint (VFH).
-    pcl_grasp_apps::SensorOriginOptions sensor_origin;
-    sensor_origin.add(options);
+    pcl_grasp_apps::SensorOriginOptions sensor_origin_options;
+    sensor_origin_options.add(options);
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, options), vm);
     if (vm.count("help")) {
@@ -253,7 +253,7 @@ main(int argc, char** argv)
       return 0;
     }
     po::notify(vm);
-    sensor_origin.validate();
+    const pcl_grasp::SensorOriginPolicy sensor_policy = sensor_origin_options.policy();
     base.grid = !no_grid;
 
     const auto signature_names = splitList(signatures_text);
@@ -432,7 +432,8 @@ main(int argc, char** argv)
           std::string predicted;
           try {
             const auto cloud = loadRealSegment(segment);
-            const auto camera = sensor_origin.choose(*cloud, 1.0).origin;
+            const auto camera =
+                chooseSensorOrigin(sensor_policy, cloud->sensor_origin_.head<3>(), 1.0).origin;
             cloud->sensor_origin_.setZero();
             if (camera)
               cloud->sensor_origin_.head<3>() = *camera;

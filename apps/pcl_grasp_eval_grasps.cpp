@@ -3,6 +3,7 @@
 // the true-class grasps and a naive centroid baseline.
 #include "app_main.h"
 #include "progress_bar.h"
+#include "temporary_folder.h"
 
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/evaluation/grasp_evaluation.h>
@@ -10,9 +11,12 @@
 
 #include <boost/program_options.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
+namespace fs = std::filesystem;
 namespace po = boost::program_options;
 using namespace pcl_grasp;
 
@@ -32,7 +36,7 @@ int
 main(int argc, char** argv)
 {
   return pcl_grasp_apps::runApp("pcl_grasp_eval_grasps", [&]() {
-    std::string manifest_path, config_path, classes_text, json_path, markdown_path;
+    std::string manifest_path, config_path, classes_text, json_path, markdown_path, views_folder;
     GraspEvaluationParameters parameters;
     bool quiet = false, no_records = false;
     po::options_description options(
@@ -60,6 +64,16 @@ main(int argc, char** argv)
         "k of --classes cv")(
         "limit", po::value(&parameters.limit_per_label)->default_value(0),
         "at most this many objects per label (0: all), for quick runs")(
+        "through-files", po::value(&views_folder)->implicit_value(""),
+        "write every view as a PCD file (its camera pose in VIEWPOINT) and read it back through "
+        "the loader and the code of pcl_grasp_classify, as a user's file goes; into DIR if given "
+        "(kept), else a temporary folder (removed)")(
+        "classified-results", po::value(&parameters.classified_results),
+        "with --through-files DIR and --classes model: check, as the classified grasps, the "
+        "grasps that pcl_grasp_classify printed for the files of DIR (its JSON lines in this "
+        "file) instead of the in-process run's")(
+        "no-sensor-origin", po::bool_switch(&parameters.ignore_sensor_origin),
+        "plan as if the camera position of the views were unknown")(
         "json", po::value(&json_path), "write the results as JSON to this file")(
         "no-records", po::bool_switch(&no_records), "leave the per-grasp records out of the JSON")(
         "markdown,o", po::value(&markdown_path), "write the Markdown report here, not to stdout")(
@@ -72,10 +86,20 @@ main(int argc, char** argv)
     }
     po::notify(vm);
     parameters.classes = parseGraspClassSource(classes_text);
-    parameters.validate();
     if (!std::ifstream(manifest_path))
       throw InputError(manifest_path + ": cannot open the manifest");
     const PipelineConfig config = loadPipelineConfig(config_path);
+    std::optional<pcl_grasp_apps::TemporaryFolder> temporary;
+    if (vm.count("through-files")) {
+      if (views_folder.empty()) {
+        temporary.emplace("pcl_grasp_eval_grasps");
+        views_folder = temporary->path();
+      }
+      else if (!fs::is_directory(views_folder))
+        throw InputError(views_folder + ": --through-files: not a folder");
+      parameters.through_files_folder = views_folder;
+    }
+    parameters.validate();
 
     pcl_grasp_apps::ProgressBar bar(!quiet);
     const GraspEvaluation evaluation = evaluateGrasps(

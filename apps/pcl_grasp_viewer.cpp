@@ -11,10 +11,10 @@
 #include <pcl_grasp/io/dataset_manifest.h>
 #include <pcl_grasp/io/load_options.h>
 #include <pcl_grasp/io/mesh_loader.h>
-#include <pcl_grasp/io/object_loader.h>
+#include <pcl_grasp/pipeline/file_classification.h>
 #include <pcl_grasp/pipeline/pipeline.h>
 #include <pcl_grasp/pipeline/pipeline_config.h>
-#include <pcl_grasp/render/classify_record.h>
+#include <pcl_grasp/pipeline/classify_record.h>
 #include <pcl_grasp/render/confusion_matrix_figure.h>
 #include <pcl_grasp/render/evaluation_record.h>
 #include <pcl_grasp/render/grasp_verdict_annotations.h>
@@ -60,7 +60,7 @@ struct Runner
   pcl_grasp::io::LoadOptions load;
   pcl_grasp::PipelineConfig config;
   std::optional<pcl_grasp::Pipeline<pcl::PointXYZ>> pipeline;
-  pcl_grasp_apps::SensorOriginOptions sensor_origin;
+  pcl_grasp::SensorOriginPolicy sensor_origin;
 
   pcl_grasp::PipelineResult
   run(const Job& job)
@@ -70,8 +70,7 @@ struct Runner
     pcl_grasp::UprightAlignmentParameters alignment = config.alignment;
     alignment.up = job.up;
     pipeline->setAlignment(alignment);
-    const auto cloud = pcl_grasp::io::loadObject<pcl::PointXYZ>(job.path, options);
-    return pipeline->run(cloud, sensor_origin.choose(*cloud, job.scale_to_m).origin);
+    return pcl_grasp::classifyFile(*pipeline, job.path, options, sensor_origin).result;
   }
 };
 
@@ -363,7 +362,8 @@ run(int argc, char** argv)
      "leave the stage times out of the caption (for images that must not change between runs)");
   // clang-format on
   Runner runner;
-  runner.sensor_origin.add(visible);
+  pcl_grasp_apps::SensorOriginOptions sensor_origin_options;
+  sensor_origin_options.add(visible);
   pcl_grasp_apps::addReadLimitOptions(visible, limits);
   po::variables_map vm;
   if (!pcl_grasp_apps::parseCommandLine(argc, argv, visible, "input", po::value(&inputs), -1, vm))
@@ -404,7 +404,7 @@ run(int argc, char** argv)
   if (points == 0 || points > kMaxPoints)
     throw ParameterError("--points must be in [1, " + std::to_string(kMaxPoints) + "]");
 
-  runner.sensor_origin.validate();
+  runner.sensor_origin = sensor_origin_options.policy();
   runner.load.mesh_points = points;
   runner.load.limits = limits;
   runner.load.scale_to_m = pcl_grasp::io::parseUnitScale(units);

@@ -95,16 +95,16 @@ def cylinder_mesh(segments=32, radius=0.035, height=0.2):
 
 # --- writers ----------------------------------------------------------------------------------
 
-def pcd_header(n, encoding, points=None):
+def pcd_header(n, encoding, points=None, viewpoint="0 0 0 1 0 0 0"):
     points = n if points is None else points
     return ("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-            "WIDTH %d\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS %d\nDATA %s\n"
-            % (points, points, encoding)).encode()
+            "WIDTH %d\nHEIGHT 1\nVIEWPOINT %s\nPOINTS %d\nDATA %s\n"
+            % (points, viewpoint, points, encoding)).encode()
 
 
-def pcd_ascii(points, declared=None):
+def pcd_ascii(points, declared=None, viewpoint="0 0 0 1 0 0 0"):
     body = "".join("%r %r %r\n" % p for p in points).encode()
-    return pcd_header(len(points), "ascii", declared) + body
+    return pcd_header(len(points), "ascii", declared, viewpoint) + body
 
 
 def pcd_binary(points, declared=None):
@@ -295,6 +295,32 @@ def make_cases(tmp, build_dir):
         write("degenerate/zero_area.ply", ply_binary(flat, [(0, 1, 2), (1, 2, 3), (0, 0, 1)])))
     add("degenerate", "mesh of zero-area triangles (OBJ)",
         write("degenerate/zero_area.obj", obj_text(flat, [(0, 1, 2), (1, 2, 3)])))
+
+    # The camera's pose: a VIEWPOINT that is garbage (the header's 9th line), a --sensor-origin
+    # or --up that is not a direction, a camera inside the object.
+    for label, viewpoint, name in (
+            ("VIEWPOINT with 6 numbers", "0 0 0 1 0 0", "expected 'VIEWPOINT tx ty tz qw qx qy qz'"),
+            ("VIEWPOINT with a NaN", "0.5 nan 0.3 1 0 0 0", "VIEWPOINT value 'nan'"),
+            ("VIEWPOINT with a word", "0.5 0 0.3 one 0 0 0", "VIEWPOINT value 'one'"),
+            ("VIEWPOINT quaternion of length 2", "0.5 0 0.3 2 0 0 0", "has length 2")):
+        path = write("viewpoint/%s.pcd" % re.sub(r"\W+", "_", label),
+                     pcd_ascii(points, viewpoint=viewpoint))
+        add("camera pose", label, path, names=[path, "PCD header line 9", name])
+    valid_pcd = os.path.join(tmp, "valid", "can.pcd")
+    for option, value, name in (("--sensor-origin", "0.5,0", "expected 3 comma-separated numbers"),
+                                ("--sensor-origin", "0.5,nan,0.3", "'nan' is not a finite number"),
+                                ("--sensor-origin", "x,y,z", "'x' is not a finite number"),
+                                ("--sensor-origin", "1e39,0,0", "beyond the range of a float"),
+                                ("--up", "0,0,0", "has no length")):
+        cases.append(Case("camera pose", "%s %s" % (option, value),
+                          [option + "=" + value, valid_pcd], [option if option != "--up" else
+                                                              "up direction", name]))
+    cases.append(Case("camera pose", "--sensor-origin with --no-sensor-origin",
+                      ["--sensor-origin=0.5,0,0.3", "--no-sensor-origin", valid_pcd],
+                      ["exclude each other"]))
+    add("camera pose", "camera inside the object (VIEWPOINT at the can's centre)",
+        write("viewpoint/inside.pcd", pcd_ascii(points, viewpoint="0 0 0.1 1 0 0 0")),
+        expect_ok=True, warning="the sensor origin lies inside the object's bounding box")
 
     # Corrupt model bundles: copies of models/default with one thing wrong.
     source = os.path.join(REPO, "models", "default")

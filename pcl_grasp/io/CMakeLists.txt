@@ -5,6 +5,7 @@ pcl_grasp_add_module(io
     src/dataset_manifest.cpp
     src/file_format.cpp
     src/geometry_reader.cpp
+    src/json_reader.cpp
     src/load_options.cpp
     src/mesh_loader.cpp
     src/obj_reader.cpp

@@ -3,10 +3,13 @@
 pcl_grasp_add_module(pipeline
   SOURCES
     src/classify.cpp
+    src/classify_record.cpp
+    src/file_classification.cpp
     src/filter_stage_registry.cpp
     src/pipeline.cpp
     src/pipeline_config.cpp
     src/result_json.cpp
+    src/sensor_origin.cpp
   DEPENDS pcl_grasp_grasping pcl_grasp_classifiers pcl_grasp_features pcl_grasp_io
           pcl_grasp_filters pcl_grasp_core yaml-cpp)
 # The source tree's models, the last place defaultConfigPath() looks (after an install's).

@@ -4,12 +4,10 @@ pcl_grasp_add_module(render
   SOURCES
     src/camera.cpp
     src/canvas.cpp
-    src/classify_record.cpp
     src/confusion_matrix_figure.cpp
     src/evaluation_record.cpp
     src/grasp_verdict_annotations.cpp
     src/gripper_shape.cpp
-    src/json_reading.cpp
     src/object_figure.cpp
     src/object_figure_data.cpp
     src/object_sheet.cpp

@@ -2,7 +2,7 @@
 // applyTo (what pcl_grasp_viewer --result reads).
 #include "fuzz_support.h"
 
-#include <pcl_grasp/render/classify_record.h>
+#include <pcl_grasp/pipeline/classify_record.h>
 
 #include <string>
 
@@ -19,6 +19,8 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
     const auto record = pcl_grasp::ClassifyRecord::parse(line, kTarget);
     pcl_grasp::fuzz::check(record.classes.size() == record.margins.size(), kTarget,
                            "not one margin per class");
+    pcl_grasp::fuzz::check(!record.sensor_origin || pcl_grasp::fuzz::isFinite(*record.sensor_origin),
+                           kTarget, "a non-finite sensor origin accepted");
     pcl_grasp::PipelineResult result;
     record.applyTo(result);
     if (result.has_grasp) {

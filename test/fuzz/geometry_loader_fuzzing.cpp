@@ -33,6 +33,11 @@ checkGeometry(const io::Geometry& geometry, const char* target)
         "normals not one per point");
   check(geometry.colors.empty() || geometry.colors.size() == n, target,
         "colours not one per point");
+  if (geometry.viewpoint) {
+    check(isFinite(geometry.viewpoint->origin), target, "non-finite VIEWPOINT origin kept");
+    check(std::abs(geometry.viewpoint->orientation.norm() - 1.f) < 1e-5f, target,
+          "VIEWPOINT orientation of non-unit length kept");
+  }
 }
 
 template <typename PointT>
@@ -44,6 +49,9 @@ checkCloud(const pcl::PointCloud<PointT>& cloud, const io::LoadReport& report, c
   if (report.was_mesh)
     check(cloud.size() == kMeshPoints, target, "a sampled mesh gave " +
                                                    std::to_string(cloud.size()) + " points");
+  check(isFinite(cloud.sensor_origin_.template head<3>()), target, "non-finite sensor origin");
+  check(std::abs(cloud.sensor_orientation_.norm() - 1.f) < 1e-4f, target,
+        "sensor orientation of non-unit length");
   for (const auto& p : cloud) {
     check(isFinite(p.getVector3fMap()), target, "non-finite point in the cloud");
     if constexpr (pcl::traits::has_normal_v<PointT>) {

@@ -283,6 +283,10 @@ writeGeometrySeeds(const fs::path& out)
     for (std::size_t i = 0; i < rgb.size(); ++i)
       rgb[i].r = static_cast<std::uint8_t>(i);
     writePcdVariants(pcd, name + "_xyz", xyz);
+    // A camera's view: its pose in VIEWPOINT.
+    xyz.sensor_origin_ = Eigen::Vector4f(-0.6f, 0.1f, 0.45f, 0.f);
+    xyz.sensor_orientation_ = Eigen::Quaternionf(0.287f, -0.546f, 0.696f, -0.367f).normalized();
+    writePcdVariants(pcd, name + "_view", xyz);
     writePcdVariants(pcd, name + "_rgb", rgb);
     writePcdVariants(pcd, name + "_normal", normals);
   }
@@ -372,6 +376,10 @@ writeRecordSeeds(const fs::path& out)
       "\"filtered\":3373}}";
   const Seeds classify{out / "fuzz_classify_record"};
   classify.write("mug.json", line);
+  classify.write("mug_camera.json",
+                 line.substr(0, line.find(",\"timings_ms\"")) +
+                     ",\"sensor_origin\":[-0.6,0.1,0.45],\"sensor_origin_source\":\"file\","
+                     "\"up\":[0,0,1]" + line.substr(line.find(",\"timings_ms\"")));
   classify.write("no_grasp.json",
                  "{\"file\":\"a.pcd\",\"expected\":\"plate\",\"class\":\"unknown\",\"rejected\":"
                  "true,\"margins\":{\"bottle\":-1.5,\"plate\":-1.2,\"mug\":-1.1},\"warnings\":["

@@ -4,14 +4,19 @@
 #include <pcl_grasp/evaluation/grasp_evaluation.h>
 #include <pcl_grasp/features/signature_estimator.h>
 #include <pcl_grasp/grasping/bottle_grasp.h>
+#include <pcl_grasp/pipeline/file_classification.h>
+
+#include <pcl/io/pcd_io.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <memory>
 #include <set>
+#include <tuple>
 #include <utility>
 
 namespace pcl_grasp
@@ -107,6 +112,11 @@ GraspEvaluationParameters::validate() const
     training_svm->validate();
   if (!(width_slab_fraction >= 0.f && width_slab_fraction <= 0.5f))
     throw ParameterError("GraspEvaluationParameters: width_slab_fraction must lie in [0, 0.5]");
+  if (!classified_results.empty() &&
+      (through_files_folder.empty() || classes != GraspClassSource::model))
+    throw ParameterError("GraspEvaluationParameters: classified_results needs through_files_folder "
+                         "(the files the app classified) and classes = model (the app's classes "
+                         "are the configuration's bundle's)");
 }
 
 double
@@ -208,6 +218,74 @@ GraspEvaluator::check(const GraspRecord& base, const Grasp& grasp_in_mesh, bool 
 }
 
 void
+GraspEvaluator::setViewPath(const std::string& through_files_folder, bool ignore_sensor_origin)
+{
+  through_files_folder_ = through_files_folder;
+  ignore_sensor_origin_ = ignore_sensor_origin;
+}
+
+void
+GraspEvaluator::setClassifiedResults(std::map<std::string, ClassifyLine> lines_by_file_name)
+{
+  app_lines_ = std::move(lines_by_file_name);
+}
+
+PipelineResult
+GraspEvaluator::runView(const Cloud& view, const std::string& file_name,
+                        Pipeline<pcl::PointXYZ>& pipeline) const
+{
+  SensorOriginPolicy policy;
+  policy.ignore_file = ignore_sensor_origin_;
+  if (through_files_folder_.empty()) {
+    const auto cloud = std::make_shared<Cloud>(view);
+    return pipeline.run(cloud,
+                        chooseSensorOrigin(policy, view.sensor_origin_.head<3>(), 1.0).origin);
+  }
+  const std::string path = (std::filesystem::path(through_files_folder_) / file_name).string();
+  try {
+    if (pcl::io::savePCDFileBinary(path, view) != 0)
+      throw InputError(path + ": cannot write the view");
+  }
+  catch (const pcl::PCLException& error) {
+    throw InputError(path + ": cannot write the view: " + error.what());
+  }
+  return classifyFile(pipeline, path, io::LoadOptions{}, policy).result;
+}
+
+GraspRecord
+GraspEvaluator::checkAppLine(const GraspRecord& base, const std::string& file_name,
+                             const PipelineResult& in_process, const Eigen::Affine3f& view_to_mesh)
+{
+  GraspRecord record = base;
+  record.kind = GraspKind::classified;
+  const auto found = app_lines_.find(file_name);
+  if (found == app_lines_.end()) {
+    record.reason = "pipeline_error";
+    record.warnings.push_back("the classified results have no line for " + file_name);
+    return record;
+  }
+  ++app_views_;
+  const ClassifyLine& line = found->second;
+  if (!line.error.empty()) {
+    record.reason = "pipeline_error";
+    record.warnings.push_back(line.error);
+    return record;
+  }
+  const ClassifyRecord& app = line.record;
+  record.predicted_class = app.label;
+  record.planned_class = app.label;
+  const bool same_grasp =
+      app.has_grasp == in_process.has_grasp &&
+      (!app.has_grasp || (app.grasp.position.isApprox(in_process.grasp.position, 1e-4f) &&
+                          app.grasp.frame.isApprox(in_process.grasp.frame, 1e-4f)));
+  if (app.label == in_process.label && same_grasp)
+    ++app_views_agreeing_;
+  if (!app.has_grasp)
+    record.warnings = app.warnings;
+  return check(record, app.grasp.transformed(view_to_mesh), app.has_grasp);
+}
+
+void
 GraspEvaluator::evaluateView(const Cloud& view, const ViewPose& pose, ViewProtocol view_kind,
                              std::size_t view_index, Pipeline<pcl::PointXYZ>& pipeline,
                              bool classify_with_truth, std::vector<GraspRecord>& records)
@@ -224,9 +302,14 @@ GraspEvaluator::evaluateView(const Cloud& view, const ViewPose& pose, ViewProtoc
   base.too_large = object_.too_large;
 
   const Eigen::Affine3f view_to_mesh = pose.mesh_to_view.inverse(Eigen::Isometry);
+  std::string file_name = object_.name;
+  for (auto& c : file_name)
+    if (c == '/' || c == '\\' || c == ' ')
+      c = '_';
+  file_name += "_" + std::string(toString(view_kind)) + std::to_string(view_index) + ".pcd";
   PipelineResult result;
   try {
-    result = pipeline.run(std::make_shared<Cloud>(view));
+    result = runView(view, file_name, pipeline);
   }
   catch (const InputError& error) {
     // Counted against the class the object has: the view never reached a classifier.
@@ -268,7 +351,11 @@ GraspEvaluator::evaluateView(const Cloud& view, const ViewPose& pose, ViewProtoc
   };
 
   GraspRecord classified;
-  if (classify_with_truth)
+  if (!app_lines_.empty()) {
+    classified = checkAppLine(base, file_name, result, view_to_mesh);
+    base.predicted_class = classified.predicted_class;
+  }
+  else if (classify_with_truth)
     classified = plan_for(label, GraspKind::classified);
   else {
     GraspRecord record = base;
@@ -431,6 +518,13 @@ evaluateGrasps(const std::string& manifest_path, const PipelineConfig& config,
   }
 
   GraspEvaluator evaluator(config.grasp_plan.gripper, parameters.quality);
+  evaluator.setViewPath(parameters.through_files_folder, parameters.ignore_sensor_origin);
+  if (!parameters.classified_results.empty()) {
+    std::map<std::string, ClassifyLine> by_name;
+    for (auto& line : readClassifyLines(parameters.classified_results))
+      by_name[std::filesystem::path(line.file).filename().string()] = std::move(line);
+    evaluator.setClassifiedResults(std::move(by_name));
+  }
   const bool with_truth = parameters.classes == GraspClassSource::truth;
   for (std::size_t i = 0; i < evaluated.size(); ++i) {
     const ManifestEntry& entry = evaluated[i];
@@ -484,6 +578,7 @@ evaluateGrasps(const std::string& manifest_path, const PipelineConfig& config,
                                     " partial views skipped (too few points)");
   }
   report("grasps", evaluated.size(), evaluated.size());
+  std::tie(evaluation.app_views, evaluation.app_views_agreeing) = evaluator.appAgreement();
   evaluation.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return evaluation;

@@ -251,6 +251,12 @@ graspEvaluationJson(const GraspEvaluation& evaluation, bool with_records)
       << ",\"classes\":" << jsonString(toString(evaluation.classes))
       << ",\"full_points\":" << evaluation.parameters.views.full_points
       << ",\"partial_views\":" << evaluation.parameters.views.partial_views
+      << ",\"through_files\":" << jsonBool(!evaluation.parameters.through_files_folder.empty())
+      << ",\"classified_results\":" << jsonString(evaluation.parameters.classified_results)
+      << ",\"app_views\":" << evaluation.app_views
+      << ",\"app_views_agreeing\":" << evaluation.app_views_agreeing
+      << ",\"sensor_origin\":"
+      << jsonString(evaluation.parameters.ignore_sensor_origin ? "ignored" : "the view's camera")
       << ",\"gripper\":{\"max_opening\":" << jsonNumber(g.max_opening)
       << ",\"finger_depth\":" << jsonNumber(g.finger_depth)
       << ",\"finger_width\":" << jsonNumber(g.finger_width)
@@ -327,6 +333,17 @@ graspEvaluationMarkdown(const GraspEvaluation& evaluation)
   if (evaluation.classes == GraspClassSource::cv)
     md << " (" << p.folds << "-fold, seed " << p.fold_seed << ", over dup groups; "
        << p.training_partial_views << " partial views per training object)";
+  md << ". Views "
+     << (p.through_files_folder.empty()
+             ? "handed to the pipeline in memory"
+             : "written as PCD files (camera in VIEWPOINT) and read back as pcl_grasp_classify "
+               "reads them")
+     << (p.ignore_sensor_origin ? ", the camera position ignored"
+                                : ", the camera position given to the grasp strategies");
+  if (!p.classified_results.empty())
+    md << ". Classified grasps: pcl_grasp_classify's lines in `" << p.classified_results << "` ("
+       << evaluation.app_views << " views; on " << evaluation.app_views_agreeing
+       << " the app gave the in-process run's class and grasp)";
   md << ". Gripper: max opening " << millimetres(evaluation.gripper.max_opening)
      << ", fingers " << millimetres(evaluation.gripper.finger_depth) << " deep. " << too_large
      << (too_large == 1 ? " object" : " objects")

@@ -34,20 +34,6 @@ graspJson(const Grasp& g)
 }
 }  // namespace
 
-const char*
-toString(SensorOriginSource source)
-{
-  switch (source) {
-  case SensorOriginSource::file:
-    return "file";
-  case SensorOriginSource::option:
-    return "option";
-  case SensorOriginSource::none:
-    break;
-  }
-  return "none";
-}
-
 std::string
 resultJson(const PipelineResult& result, const ResultJsonContext& context)
 {

@@ -1,7 +1,7 @@
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/render/evaluation_record.h>
 
-#include "json_reading.h"
+#include <pcl_grasp/io/json_reader.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -111,8 +111,8 @@ EvaluationRecord::matches(const std::vector<std::pair<std::string, std::string>>
 std::vector<EvaluationRecord>
 readEvaluationRecords(const std::string& path)
 {
-  const std::string text = render_detail::readJsonFile(path);
-  render_detail::checkJsonNesting(text, path);
+  const std::string text = io::readJsonFile(path);
+  io::checkJsonNesting(text, path);
 
   std::vector<EvaluationRecord> records;
   pt::ptree document;
@@ -144,7 +144,7 @@ readEvaluationRecords(const std::string& path)
       ++number;
       if (line.find_first_not_of(" \t\r") == std::string::npos)
         continue;
-      const pt::ptree tree = render_detail::readJson(line, path + ":" + std::to_string(number));
+      const pt::ptree tree = io::readJson(line, path + ":" + std::to_string(number));
       if (tree.get_child_optional("confusion"))
         records.push_back(toRecord(tree, path + ":" + std::to_string(number)));
     }

@@ -9,6 +9,7 @@
 #include <pcl_grasp/grasping/grasp_quality.h>
 #include <pcl_grasp/grasping/gripper_model.h>
 #include <pcl_grasp/io/dataset_manifest.h>
+#include <pcl_grasp/pipeline/classify_record.h>
 #include <pcl_grasp/pipeline/pipeline.h>
 #include <pcl_grasp/pipeline/pipeline_config.h>
 
@@ -80,6 +81,18 @@ struct GraspEvaluationParameters
   GraspQuality::Parameters quality;
   /** At most this many objects per label, in manifest order (0: all), for quick runs. */
   std::size_t limit_per_label = 0;
+  /** Not empty: every view is written into this folder as a binary PCD (with its camera pose in
+   * VIEWPOINT) and read back by classifyFile, the path of pcl_grasp_classify, instead of being
+   * handed to the pipeline in memory. The folder must exist; the files are left in it. */
+  std::string through_files_folder;
+  /** Not empty (with through_files_folder and classes = model): pcl_grasp_classify's JSON lines
+   * for the files written there; the classified grasp of each view is the app's line for its
+   * file (matched by file name) instead of the in-process run's, so that what is checked is what
+   * the app printed. */
+  std::string classified_results;
+  /** Plan as if the camera position were unknown (the views' sensor_origin_ and VIEWPOINT are
+   * ignored), to measure what knowing it is worth. */
+  bool ignore_sensor_origin = false;
   /** Half-height of the slab, as a fraction of the object's height, in which the body's width
    * is measured for the "too large" rule (bottle_side measures its width the same way). */
   float width_slab_fraction = 0.05f;
@@ -167,6 +180,9 @@ struct GraspEvaluation
   std::vector<GraspRecord> records;
   /** Objects or views that could not be used, one line each. */
   std::vector<std::string> failures;
+  /** With classified_results: views whose app line was checked, and of them those where the app
+   * gave the in-process run's class and grasp (positions and axes within 1e-4). */
+  std::size_t app_views = 0, app_views_agreeing = 0;
   double training_seconds = 0.0;  ///< cv: views, signatures and training of the folds
   double seconds = 0.0;           ///< the whole run
 };
@@ -244,6 +260,21 @@ public:
     return object_;
   }
 
+  /** Where views go before the pipeline sees them (GraspEvaluationParameters::through_files_folder
+   * and ignore_sensor_origin): empty folder: in memory. */
+  void
+  setViewPath(const std::string& through_files_folder, bool ignore_sensor_origin);
+  /** The app's lines for the view files (see GraspEvaluationParameters::classified_results), by
+   * file name; empty: the classified grasps are the in-process run's. */
+  void
+  setClassifiedResults(std::map<std::string, ClassifyLine> lines_by_file_name);
+  /** Views checked with an app line, and of them those agreeing with the in-process run. */
+  std::pair<std::size_t, std::size_t>
+  appAgreement() const
+  {
+    return {app_views_, app_views_agreeing_};
+  }
+
   /** Appends the records of one view (three grasps: classified, truth unless the label is
    * "other", baseline). classify_with_truth: plan the classified grasp for the label. */
   void
@@ -260,12 +291,25 @@ public:
 private:
   GraspRecord
   check(const GraspRecord& base, const Grasp& grasp_in_mesh, bool has_grasp) const;
+  /** The pipeline's result on a view, in memory or through a file (setViewPath). */
+  PipelineResult
+  runView(const pcl::PointCloud<pcl::PointXYZ>& view, const std::string& file_name,
+          Pipeline<pcl::PointXYZ>& pipeline) const;
+  /** The classified record of a view from the app's line for its file (setClassifiedResults),
+   * counted in appAgreement against the in-process result. */
+  GraspRecord
+  checkAppLine(const GraspRecord& base, const std::string& file_name,
+               const PipelineResult& in_process, const Eigen::Affine3f& view_to_mesh);
 
   GripperModel gripper_;
   GraspQuality quality_;
   /** BottleGrasp with the paper's placement. */
   GraspEstimator::Ptr baseline_;
   GraspEvaluationObject object_;
+  std::string through_files_folder_;
+  bool ignore_sensor_origin_ = false;
+  std::map<std::string, ClassifyLine> app_lines_;
+  std::size_t app_views_ = 0, app_views_agreeing_ = 0;
 };
 
 /** The narrowest horizontal width (smallest caliper width over horizontal directions, 1 degree

@@ -1,23 +1,12 @@
 #pragma once
 
 #include <pcl_grasp/pipeline/pipeline_result.h>
+#include <pcl_grasp/pipeline/sensor_origin.h>
 
 #include <string>
 
 namespace pcl_grasp
 {
-/** Where the camera position a result was planned with came from, as the JSON line reports it. */
-enum class SensorOriginSource
-{
-  file,    ///< the input file's own (a PCD's VIEWPOINT)
-  option,  ///< given by the caller (an app's --sensor-origin, Classify::setSensorOrigin, ...)
-  none     ///< not known
-};
-
-/** "file", "option" or "none". */
-const char*
-toString(SensorOriginSource source);
-
 /** What a JSON line says beyond the result itself. */
 struct ResultJsonContext
 {

@@ -1,7 +1,8 @@
 #include "test_support.h"
 
 #include <pcl_grasp/core/errors.h>
-#include <pcl_grasp/render/classify_record.h>
+#include <pcl_grasp/pipeline/classify_record.h>
+#include <pcl_grasp/pipeline/result_json.h>
 
 #include <gtest/gtest.h>
 
@@ -73,6 +74,12 @@ TEST(ClassifyRecord, BadLinesAreInputErrors)
   EXPECT_THROW(ClassifyRecord::parse("{\"class\":\"mug\",\"margins\":{},\"grasp\":{\"position\":"
                                      "[1,2],\"approach\":[1,0,0],\"closing\":[0,1,0],\"width\":0}}"),
                pcl_grasp::InputError);
+  EXPECT_THROW(ClassifyRecord::parse("{\"class\":\"mug\",\"margins\":{},\"grasp\":null,"
+                                     "\"sensor_origin\":[null,0,1]}"),
+               pcl_grasp::InputError);
+  EXPECT_THROW(ClassifyRecord::parse("{\"class\":\"mug\",\"margins\":{},\"grasp\":null,"
+                                     "\"sensor_origin\":[0,1]}"),
+               pcl_grasp::InputError);
 }
 
 // Boost.PropertyTree's JSON parser recursed once per level and overflowed the stack (a segfault)
@@ -116,4 +123,50 @@ TEST(ClassifyRecord, FindsTheLineOfAFileByItsName)
   // A single line is taken whatever its file.
   writeFile(dir.file("one.jsonl"), kMugLine + "\n");
   EXPECT_EQ(pcl_grasp::findClassifyRecord(dir.file("one.jsonl"), "bowl.ply").label, "mug");
+}
+
+TEST(ClassifyRecord, ReadsBackWhatResultJsonWrites)
+{
+  pcl_grasp::PipelineResult result;
+  result.label = "bottle";
+  result.classes = {"bottle", "plate", "mug"};
+  result.margins = {0.75, -1.5, -1.25};
+  result.has_grasp = true;
+  result.grasp.position = Eigen::Vector3f(0.25f, -0.5f, 0.125f);
+  result.grasp.frame =
+      pcl_grasp::Grasp::makeFrame(Eigen::Vector3f(0.f, 1.f, 0.f), Eigen::Vector3f::UnitX());
+  result.grasp.width = 0.0625f;
+  result.grasp.strategy = "bottle_side";
+  result.grasp.feasible = false;
+  result.sensor_origin = Eigen::Vector3f(-0.75f, 0.f, 0.5f);
+  result.warnings = {"w"};
+  const ClassifyRecord record =
+      ClassifyRecord::parse(pcl_grasp::resultJson(result, {"a.pcd", "bottle", {}}));
+  EXPECT_EQ(record.file, "a.pcd");
+  EXPECT_EQ(record.label, "bottle");
+  EXPECT_EQ(record.margins, result.margins);
+  ASSERT_TRUE(record.has_grasp);
+  EXPECT_EQ(record.grasp.position, result.grasp.position);
+  EXPECT_TRUE(record.grasp.frame.isApprox(result.grasp.frame));
+  EXPECT_FLOAT_EQ(record.grasp.width, 0.0625f);
+  EXPECT_FALSE(record.grasp.feasible);
+  ASSERT_TRUE(record.sensor_origin.has_value());
+  EXPECT_EQ(*record.sensor_origin, *result.sensor_origin);
+  EXPECT_FALSE(ClassifyRecord::parse(kMugLine).sensor_origin.has_value());
+}
+
+TEST(ClassifyRecord, ReadsEveryLineOfAnOutputFileWithItsErrors)
+{
+  TempDir dir;
+  writeFile(dir.file("out.jsonl"),
+            kMugLine + "\n\n{\"file\":\"bad.pcd\",\"error\":\"truncated\"}\n" + kNoGraspLine + "\n");
+  const auto lines = pcl_grasp::readClassifyLines(dir.file("out.jsonl"));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].file, "objects/mug.ply");
+  EXPECT_EQ(lines[0].record.label, "mug");
+  EXPECT_EQ(lines[1].file, "bad.pcd");
+  EXPECT_EQ(lines[1].error, "truncated");
+  EXPECT_EQ(lines[2].record.label, "unknown");
+  writeFile(dir.file("nofile.jsonl"), "{\"class\":\"mug\"}\n");
+  EXPECT_THROW(pcl_grasp::readClassifyLines(dir.file("nofile.jsonl")), pcl_grasp::InputError);
 }

@@ -3,14 +3,18 @@
 #include <pcl_grasp/grasping/grasp.h>
 #include <pcl_grasp/pipeline/pipeline_result.h>
 
+#include <Eigen/Core>
+
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace pcl_grasp
 {
-/** One line of pcl_grasp_classify's JSON output, read back: what the figure shows instead of the
- * viewer's own run (pcl_grasp_viewer --result). */
+/** One line of pcl_grasp_classify's JSON output (resultJson), read back: what the viewer shows
+ * instead of its own run (pcl_grasp_viewer --result), the grasps pcl_grasp_eval_grasps checks with
+ * --classified-results. */
 struct ClassifyRecord
 {
   std::string file;
@@ -24,6 +28,8 @@ struct ClassifyRecord
   bool has_grasp = false;
   /** In the classified file's frame (metres); frame from approach and closing. */
   Grasp grasp;
+  /** The camera position the grasp was planned with ("sensor_origin"; absent or null: none). */
+  std::optional<Eigen::Vector3f> sensor_origin;
   std::vector<std::pair<std::string, double>> timings_ms;
   std::vector<std::string> warnings;
 
@@ -38,6 +44,18 @@ struct ClassifyRecord
   void
   applyTo(PipelineResult& result) const;
 };
+
+/** Every line of a pcl_grasp_classify output file by its "file", in order: the record, or the
+ * message of an error line ({"file":..,"error":..}) in error. Throws InputError "<path>: ..." for
+ * a missing file, a malformed line or a line without "file". */
+struct ClassifyLine
+{
+  std::string file;
+  std::string error;  ///< empty for a result line
+  ClassifyRecord record;
+};
+std::vector<ClassifyLine>
+readClassifyLines(const std::string& path);
 
 /** The record for file among the lines of a pcl_grasp_classify output file: the line whose
  * "file" equals file, or ends with "/" + its base name (file is matched the same way); a file

@@ -1,6 +1,7 @@
 #pragma once
 
-// Reading JSON with Boost.PropertyTree without its failure modes; not installed.
+// Reading JSON with Boost.PropertyTree without its failure modes (the pipeline reads the classify
+// app's lines back with it, the viewer pcl_grasp_eval's reports).
 
 #include <boost/property_tree/ptree.hpp>
 
@@ -11,7 +12,7 @@
 
 namespace pcl_grasp
 {
-namespace render_detail
+namespace io
 {
 /** Deepest nesting of arrays and objects accepted (pcl_grasp's own files nest 3 deep). */
 constexpr std::size_t kMaxJsonDepth = 64;
@@ -30,5 +31,5 @@ boost::property_tree::ptree readJson(const std::string& text, const std::string&
  * kMaxJsonFileBytes. */
 std::string readJsonFile(const std::string& path);
 
-}  // namespace render_detail
+}  // namespace io
 }  // namespace pcl_grasp

@@ -1,7 +1,7 @@
 #include <pcl_grasp/core/errors.h>
-#include <pcl_grasp/render/classify_record.h>
+#include <pcl_grasp/pipeline/classify_record.h>
 
-#include "json_reading.h"
+#include <pcl_grasp/io/json_reader.h>
 
 #include <boost/property_tree/ptree.hpp>
 
@@ -78,7 +78,7 @@ baseName(const std::string& path)
 ClassifyRecord
 ClassifyRecord::parse(const std::string& json_line, const std::string& source)
 {
-  const pt::ptree tree = render_detail::readJson(json_line, source);
+  const pt::ptree tree = io::readJson(json_line, source);
   ClassifyRecord record;
   record.file = tree.get<std::string>("file", "");
   if (const auto error = tree.get_optional<std::string>("error"))
@@ -118,6 +118,12 @@ ClassifyRecord::parse(const std::string& json_line, const std::string& source)
       throw InputError(source + ": grasp position or width is not finite");
     record.has_grasp = true;
   }
+  if (const auto origin = tree.get_child_optional("sensor_origin"))
+    if (!(origin->empty() && origin->data() == "null")) {
+      record.sensor_origin = vector3(*origin, "sensor_origin", source);
+      if (!record.sensor_origin->allFinite())
+        throw InputError(source + ": sensor_origin is not finite");
+    }
   if (const auto timings = tree.get_child_optional("timings_ms"))
     for (const auto& [stage, value] : *timings)
       record.timings_ms.emplace_back(stage, number(value, "time of " + stage, source));
@@ -137,14 +143,39 @@ ClassifyRecord::applyTo(PipelineResult& result) const
   result.probabilities.clear();
   result.has_grasp = has_grasp;
   result.grasp = has_grasp ? grasp : Grasp{};
+  result.sensor_origin = sensor_origin;
   result.timings_ms = timings_ms;
   result.warnings = warnings;
+}
+
+std::vector<ClassifyLine>
+readClassifyLines(const std::string& path)
+{
+  std::istringstream in(io::readJsonFile(path));
+  std::vector<ClassifyLine> lines;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos)
+      continue;
+    const std::string source = path + ":" + std::to_string(number);
+    const pt::ptree tree = io::readJson(line, source);
+    ClassifyLine entry;
+    entry.file = tree.get<std::string>("file", "");
+    if (entry.file.empty())
+      throw InputError(source + ": no \"file\" member (is it pcl_grasp_classify's output?)");
+    if (const auto error = tree.get_optional<std::string>("error"))
+      entry.error = error->empty() ? std::string("error") : *error;
+    else
+      entry.record = ClassifyRecord::parse(line, source);
+    lines.push_back(std::move(entry));
+  }
+  return lines;
 }
 
 ClassifyRecord
 findClassifyRecord(const std::string& path, const std::string& file)
 {
-  std::istringstream in(render_detail::readJsonFile(path));
+  std::istringstream in(io::readJsonFile(path));
   std::vector<std::pair<std::size_t, std::string>> lines;
   std::string line;
   std::size_t number = 0;
@@ -162,7 +193,7 @@ findClassifyRecord(const std::string& path, const std::string& file)
   const std::string base = baseName(file);
   std::vector<ClassifyRecord> exact, by_name;
   for (const auto& [n, text] : lines) {
-    const pt::ptree tree = render_detail::readJson(text, path + ":" + std::to_string(n));
+    const pt::ptree tree = io::readJson(text, path + ":" + std::to_string(n));
     const std::string name = tree.get<std::string>("file", "");
     const bool same = name == file;
     const bool same_base = !base.empty() && baseName(name) == base;

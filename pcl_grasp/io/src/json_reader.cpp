@@ -1,4 +1,4 @@
-#include "json_reading.h"
+#include <pcl_grasp/io/json_reader.h>
 
 #include <pcl_grasp/core/errors.h>
 
@@ -10,7 +10,7 @@
 
 namespace pcl_grasp
 {
-namespace render_detail
+namespace io
 {
 void
 checkJsonNesting(std::string_view text, const std::string& source)
@@ -70,5 +70,5 @@ readJsonFile(const std::string& path)
   return buffer.str();
 }
 
-}  // namespace render_detail
+}  // namespace io
 }  // namespace pcl_grasp
