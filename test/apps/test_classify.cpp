@@ -1,7 +1,10 @@
 #include "../pipeline/pipeline_test_helpers.h"
 #include "test_support.h"
 
+#include <pcl_grasp/filters/virtual_scanner.h>
 #include <pcl_grasp/io/ply_writer.h>
+
+#include <pcl/io/pcd_io.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -9,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -193,4 +197,85 @@ TEST(ClassifyApp, ManifestGivesUnitsAndUpPerFile)
   ASSERT_EQ(position.size(), 3u);
   EXPECT_GT(position[1], 0.0);
   EXPECT_LT(position[1], 0.095);
+}
+
+namespace
+{
+std::vector<double>
+numbers(const boost::property_tree::ptree& array)
+{
+  std::vector<double> out;
+  for (const auto& entry : array)
+    out.push_back(entry.second.get_value<double>());
+  return out;
+}
+
+/** A single view of the generated bottle from a camera at (x, y, 0.45) m, written as a PCD whose
+ * VIEWPOINT holds the camera (PCL's writer). */
+std::string
+writeBottleView(const TempDir& dir, const std::string& name, float x, float y)
+{
+  pcl_grasp::VirtualScanner scanner;
+  scanner.setInputMesh(std::make_shared<pcl_grasp::TriangleMesh>(pcl_grasp_test::bottleMesh()));
+  pcl_grasp::VirtualScanner::Parameters parameters;
+  parameters.eye = Eigen::Vector3f(x, y, 0.45f);
+  parameters.target = Eigen::Vector3f(0.f, 0.f, 0.1f);
+  scanner.setParameters(parameters);
+  pcl::PointCloud<pcl::PointXYZ> view;
+  scanner.scan(view);
+  const std::string path = dir.file(name);
+  pcl::io::savePCDFileBinary(path, view);
+  return path;
+}
+}  // namespace
+
+TEST(ClassifyApp, TheCameraInAPcdsViewpointReachesTheGraspAndTheJsonLine)
+{
+  Fixture f;
+  // The same bottle seen from -X and from +Y: the grasp comes from the camera's side.
+  for (const auto& [x, y] : {std::pair<float, float>{-0.7f, 0.f}, {0.f, 0.7f}}) {
+    const std::string view = writeBottleView(f.dir, "view.pcd", x, y);
+    const auto r = f.classify("--config " + f.dir.file("pipeline.yaml") + " " + view);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto json = parseJson(lines(r.out).at(0));
+    EXPECT_EQ(json.get<std::string>("sensor_origin_source"), "file");
+    const auto origin = numbers(json.get_child("sensor_origin"));
+    ASSERT_EQ(origin.size(), 3u);
+    EXPECT_NEAR(origin[0], x, 1e-6);
+    EXPECT_NEAR(origin[1], y, 1e-6);
+    EXPECT_NEAR(origin[2], 0.45, 1e-6);
+    EXPECT_EQ(numbers(json.get_child("up")), (std::vector<double>{0, 0, 1}));
+    const auto approach = numbers(json.get_child("grasp.approach"));
+    // The horizontal approach points from the camera towards the bottle.
+    EXPECT_GT(-(approach[0] * x + approach[1] * y) / 0.7, 0.9) << r.out;
+  }
+}
+
+TEST(ClassifyApp, SensorOriginOptionsOverrideOrDropTheFilesCamera)
+{
+  Fixture f;
+  const std::string view = writeBottleView(f.dir, "view.pcd", -0.7f, 0.f);
+  const std::string config = "--config " + f.dir.file("pipeline.yaml") + " ";
+  const auto given = f.classify(config + "--sensor-origin 0.7,0,0.45 " + view);
+  ASSERT_EQ(given.status, 0) << given.err;
+  const auto given_json = parseJson(lines(given.out).at(0));
+  EXPECT_EQ(given_json.get<std::string>("sensor_origin_source"), "option");
+  EXPECT_NEAR(numbers(given_json.get_child("sensor_origin"))[0], 0.7, 1e-6);
+  EXPECT_LT(numbers(given_json.get_child("grasp.approach"))[0], -0.9);  // from +X now
+  const auto none = f.classify(config + "--no-sensor-origin " + view);
+  ASSERT_EQ(none.status, 0) << none.err;
+  const auto none_json = parseJson(lines(none.out).at(0));
+  EXPECT_EQ(none_json.get<std::string>("sensor_origin_source"), "none");
+  EXPECT_EQ(none_json.get<std::string>("sensor_origin"), "null");
+  // A vector --up is normalised and reported.
+  const auto up = f.classify(config + "--up 0,0,2 " + view);
+  ASSERT_EQ(up.status, 0) << up.err;
+  EXPECT_EQ(numbers(parseJson(lines(up.out).at(0)).get_child("up")),
+            (std::vector<double>{0, 0, 1}));
+  for (const std::string bad : {"--sensor-origin 1,2", "--sensor-origin 1,nan,2",
+                                "--sensor-origin 1,2,3 --no-sensor-origin", "--up 0,0,0"}) {
+    const auto r = f.classify(config + bad + " " + view);
+    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_EQ(lines(r.err).size(), 1u) << bad << ": " << r.err;
+  }
 }

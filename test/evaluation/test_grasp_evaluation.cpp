@@ -4,7 +4,9 @@
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/evaluation/grasp_evaluation.h>
 #include <pcl_grasp/io/ply_writer.h>
+#include <pcl_grasp/pipeline/file_classification.h>
 #include <pcl_grasp/pipeline/pipeline_config.h>
+#include <pcl_grasp/pipeline/result_json.h>
 #include <pcl_grasp/synthetic/household_objects.h>
 
 #include <boost/property_tree/json_parser.hpp>
@@ -241,6 +243,94 @@ TEST(EvaluateGrasps, TruthClassesGraspTheGeneratedObjectsAndSetTheWideCanApart)
   // grasp cannot close on the 15 cm bowl.
   EXPECT_EQ(t.full.correct_fit.all.successes, 3u);
   EXPECT_EQ(t.full.baseline_fit.by_class.at("plate").successes, 0u);
+}
+
+namespace
+{
+void
+addThreeKinds(GeneratedDataset& data)
+{
+  data.add("mug", "mug", pcl_grasp_test::mugMesh());
+  data.add("bottle", "bottle", pcl_grasp_test::bottleMesh());
+  data.add("bowl", "plate", pcl_grasp_test::bowlMesh());
+}
+
+void
+expectSameRecords(const GraspEvaluation& a, const GraspEvaluation& b, float tolerance)
+{
+  ASSERT_EQ(a.records.size(), b.records.size());
+  for (std::size_t i = 0; i < a.records.size(); ++i) {
+    SCOPED_TRACE(a.records[i].object + " " + toString(a.records[i].kind));
+    EXPECT_EQ(a.records[i].predicted_class, b.records[i].predicted_class);
+    EXPECT_EQ(a.records[i].strategy, b.records[i].strategy);
+    EXPECT_EQ(a.records[i].success, b.records[i].success);
+    EXPECT_TRUE(a.records[i].grasp.position.isApprox(b.records[i].grasp.position, tolerance));
+    EXPECT_NEAR(a.records[i].grasp.width, b.records[i].grasp.width, tolerance);
+  }
+}
+}  // namespace
+
+TEST(EvaluateGrasps, ViewsThroughPcdFilesGiveTheInMemoryGrasps)
+{
+  GeneratedDataset data;
+  addThreeKinds(data);
+  TempDir views;
+  GraspEvaluationParameters parameters = quickParameters(GraspClassSource::model);
+  const GraspEvaluation in_memory = evaluateGrasps(data.manifestPath(), data.config(), parameters);
+  parameters.through_files_folder = views.path().string();
+  const GraspEvaluation through_files =
+      evaluateGrasps(data.manifestPath(), data.config(), parameters);
+  // One file per view, the partial view's camera in its VIEWPOINT (printed to 6 digits).
+  const std::string partial = views.file("objects_bottle.ply_partial0.pcd");
+  ASSERT_TRUE(std::filesystem::exists(partial));
+  EXPECT_TRUE(std::filesystem::exists(views.file("objects_mug.ply_full0.pcd")));
+  expectSameRecords(in_memory, through_files, 1e-4f);
+}
+
+TEST(EvaluateGrasps, ChecksTheClassifiedGraspsAnAppPrintedForTheViewFiles)
+{
+  GeneratedDataset data;
+  addThreeKinds(data);
+  TempDir views;
+  GraspEvaluationParameters parameters = quickParameters(GraspClassSource::model);
+  parameters.through_files_folder = views.path().string();
+  const GraspEvaluation run = evaluateGrasps(data.manifestPath(), data.config(), parameters);
+
+  // The lines an app prints for the view files: the in-process results, except that the
+  // bottle's partial view is said to be a plate with no grasp.
+  Pipeline<pcl::PointXYZ> pipeline(data.config());
+  std::string lines;
+  for (const auto& entry : std::filesystem::directory_iterator(views.path())) {
+    const std::string file = entry.path().string();
+    PipelineResult result = classifyFile(pipeline, file, io::LoadOptions{}).result;
+    if (entry.path().filename() == "objects_bottle.ply_partial0.pcd") {
+      result.label = "plate";
+      result.has_grasp = false;
+    }
+    lines += resultJson(result, {file, "", SensorOriginSource::file}) + "\n";
+  }
+  writeFile(views.file("classified.jsonl"), lines);
+  parameters.classified_results = views.file("classified.jsonl");
+  const GraspEvaluation checked = evaluateGrasps(data.manifestPath(), data.config(), parameters);
+  EXPECT_EQ(checked.app_views, 6u);
+  EXPECT_EQ(checked.app_views_agreeing, 5u);
+  ASSERT_EQ(checked.records.size(), run.records.size());
+  for (std::size_t i = 0; i < run.records.size(); ++i) {
+    const GraspRecord& r = checked.records[i];
+    if (r.kind != GraspKind::classified)
+      continue;
+    if (r.object == "objects/bottle.ply" && r.view == ViewProtocol::partial) {
+      EXPECT_EQ(r.predicted_class, "plate");
+      EXPECT_EQ(r.reason, "no_grasp");
+    }
+    else {
+      EXPECT_EQ(r.predicted_class, run.records[i].predicted_class);
+      EXPECT_EQ(r.success, run.records[i].success);
+    }
+  }
+  // The app's classes are the bundle's: with cv folds the check would compare other classes.
+  parameters.classes = GraspClassSource::cv;
+  EXPECT_THROW(parameters.validate(), ParameterError);
 }
 
 TEST(EvaluateGrasps, RejectsAManifestWithoutMetricObjects)
