@@ -20,15 +20,45 @@ PlateRimGrasp::PlateRimGrasp(const Parameters& parameters) : parameters_(paramet
   if (!(std::isfinite(parameters.clearance) && parameters.clearance >= 0.f))
     throw ParameterError("PlateRimGrasp: clearance (" + text(parameters.clearance) +
                          ") must be finite and >= 0");
+  if (!(std::isfinite(parameters.view_clearance) && parameters.view_clearance >= 0.f))
+    throw ParameterError("PlateRimGrasp: view_clearance (" + text(parameters.view_clearance) +
+                         ") must be finite and >= 0");
 }
 
 Grasp
 PlateRimGrasp::estimate(const GraspRequest& request)
 {
   using namespace grasp_detail;
-  const std::string estimator = name();
   bucket_maxima_.clear();
-  const std::vector<Eigen::Vector3f>& points = finitePoints(request, estimator, kMinPoints);
+  const std::vector<Eigen::Vector3f>& points = finitePoints(request, name(), kMinPoints);
+  // Across the body: the extent along the aligned frame's minor horizontal axis, Y.
+  const auto [y_min, y_max] = extentAlong(points, Eigen::Vector3f::UnitY());
+  Eigen::Vector3f towards_camera = Eigen::Vector3f::Zero();
+  if (parameters_.use_sensor_origin && request.sensor_origin)
+    towards_camera = Eigen::Vector3f(request.sensor_origin->x(), request.sensor_origin->y(), 0.f);
+  if (towards_camera.norm() < 1e-6f)
+    return estimateAtPlusX(points, request, y_max - y_min);
+  // The rule grips the rim at its largest x: turn the object so that +X faces the camera.
+  const float yaw = std::atan2(towards_camera.y(), towards_camera.x());
+  const Eigen::Matrix3f to_facing = Eigen::AngleAxisf(-yaw, Eigen::Vector3f::UnitZ()).matrix();
+  facing_points_.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    facing_points_[i] = to_facing * points[i];
+  const Eigen::Affine3f back(Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()));
+  Grasp grasp = estimateAtPlusX(facing_points_, request, y_max - y_min);
+  if (grasp.feasible)
+    grasp.width = std::min(grasp.width + parameters_.view_clearance, request.gripper.max_opening);
+  for (auto& maximum : bucket_maxima_)
+    maximum = back * maximum;
+  return grasp.transformed(back);
+}
+
+Grasp
+PlateRimGrasp::estimateAtPlusX(const std::vector<Eigen::Vector3f>& points,
+                               const GraspRequest& request, float across_body)
+{
+  using namespace grasp_detail;
+  const std::string estimator = name();
   const auto [z_min, z_max] = extentAlong(points, Eigen::Vector3f::UnitZ());
   const auto [x_min, x_max] = extentAlong(points, Eigen::Vector3f::UnitX());
   const auto [y_min, y_max] = extentAlong(points, Eigen::Vector3f::UnitY());
@@ -159,9 +189,9 @@ PlateRimGrasp::estimate(const GraspRequest& request)
     grasp.score = 0.5f;
   }
   checkOpening(grasp, request.gripper, "the rim");
-  if (parameters_.hold_small_whole && y_max - y_min <= request.gripper.max_opening) {
+  if (parameters_.hold_small_whole && across_body <= request.gripper.max_opening) {
     grasp.feasible = false;
-    grasp.warnings.push_back(estimator + ": the object is " + text(y_max - y_min) +
+    grasp.warnings.push_back(estimator + ": the object is " + text(across_body) +
                              " m across, within the gripper's max_opening of " +
                              text(request.gripper.max_opening) + " m: held across its body");
   }

@@ -71,6 +71,55 @@ TEST(PlateRimGrasp, GraspsABowlOnItsRim)
   EXPECT_LT(grasp.width, 0.02f);
 }
 
+TEST(PlateRimGrasp, WithTheCameraKnownGripsTheRimOnItsSideWiderByTheViewClearance)
+{
+  // A bowl seen from anywhere around: the rim grasp is on the camera's side, approached from it
+  // (the hand moves through the space the camera saw free), and it is the unturned rule's grasp
+  // turned about the axis, opened by view_clearance.
+  const pcl_grasp::synthetic::BowlParameters bowl;
+  const auto object = alignedSample(pcl_grasp::synthetic::makeBowl(bowl), 20000);
+  const Grasp unknown = PlateRimGrasp().estimate(request(object.cloud));
+  for (const float azimuth_deg : {0.f, 90.f, 180.f, 250.f}) {
+    SCOPED_TRACE(azimuth_deg);
+    const float a = azimuth_deg * static_cast<float>(M_PI) / 180.f;
+    GraspRequest r = request(object.cloud);
+    r.sensor_origin = Eigen::Vector3f(0.6f * std::cos(a), 0.6f * std::sin(a), 0.5f);
+    const Grasp grasp = PlateRimGrasp().estimate(r);
+    const Eigen::Vector3f towards_camera(std::cos(a), std::sin(a), 0.f);
+    const float radial = std::hypot(grasp.position.x(), grasp.position.y());
+    EXPECT_GT(grasp.position.dot(towards_camera), 0.95f * radial);
+    EXPECT_LT(grasp.approach().dot(towards_camera), -0.1f);
+    EXPECT_NEAR(radial, std::hypot(unknown.position.x(), unknown.position.y()), 0.003f);
+    EXPECT_NEAR(grasp.position.z(), unknown.position.z(), 0.003f);
+    EXPECT_NEAR(grasp.width, unknown.width + PlateRimGrasp::Parameters().view_clearance, 0.002f);
+    EXPECT_TRUE(pcl_grasp_test::isRotation(grasp.frame));
+    EXPECT_TRUE(grasp.feasible);
+  }
+}
+
+TEST(PlateRimGrasp, AnOvalDishNarrowerThanTheOpeningIsHeldWholeWhereverTheCameraIs)
+{
+  // 19 cm long, 12 cm across its minor axis (the aligned frame's Y): narrower across than the
+  // gripper opens, so infeasible as a rim grasp from any side. Measured in the turned frame, the
+  // camera at +Y would see it 19 cm "across".
+  pcl_grasp::synthetic::BowlParameters dish;
+  dish.top_radius = 0.06f;
+  dish.base_radius = 0.03f;
+  dish.height = 0.04f;
+  pcl_grasp::TriangleMesh mesh = pcl_grasp::synthetic::makeBowl(dish);
+  mesh.transform(Eigen::Affine3f(Eigen::Scaling(1.6f, 1.f, 1.f)));
+  const auto object = alignedSample(mesh, 20000);
+  GraspRequest r = request(object.cloud);
+  r.gripper.max_opening = 0.125f;
+  for (const float x : {0.6f, 0.f}) {
+    r.sensor_origin = Eigen::Vector3f(x, 0.6f - x, 0.4f);
+    const Grasp grasp = PlateRimGrasp().estimate(r);
+    EXPECT_FALSE(grasp.feasible);
+    ASSERT_FALSE(grasp.warnings.empty());
+    EXPECT_NE(grasp.warnings.back().find("held across its body"), std::string::npos);
+  }
+}
+
 TEST(PlateRimGrasp, TooThickARimIsInfeasible)
 {
   const auto object = alignedSample(pcl_grasp::synthetic::makePlate(), 20000);
@@ -89,5 +138,8 @@ TEST(PlateRimGrasp, RejectsBadParameters)
   EXPECT_THROW(PlateRimGrasp{parameters}, pcl_grasp::ParameterError);
   parameters = {};
   parameters.neighbourhood_radius = -1.f;
+  EXPECT_THROW(PlateRimGrasp{parameters}, pcl_grasp::ParameterError);
+  parameters = {};
+  parameters.view_clearance = -0.001f;
   EXPECT_THROW(PlateRimGrasp{parameters}, pcl_grasp::ParameterError);
 }

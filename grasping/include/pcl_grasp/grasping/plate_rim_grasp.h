@@ -69,6 +69,14 @@ public:
     float clearance = 0.f;
     /** Flag an object the gripper can hold across its body infeasible (see the class comment). */
     bool hold_small_whole = true;
+    /** With a sensor origin in the request, grip the rim on the camera's side (the rule's +X is
+     * then the horizontal direction from the object's axis towards the camera): the side the view
+     * shows from outside. */
+    bool use_sensor_origin = true;
+    /** With a sensor origin (a single view), added to the opening, m, >= 0: the view shows one
+     * face of the rim (the outer one on the camera's side), not its thickness. 10 mm, as the
+     * handle bars and bottle_side get. */
+    float view_clearance = 0.01f;
   };
 
   /** Fewest finite points estimate() accepts. */
@@ -106,8 +114,16 @@ public:
   }
 
 private:
+  /** The rule as written, at the rim of largest x; across_body is the object's extent across
+   * (hold_small_whole). */
+  Grasp
+  estimateAtPlusX(const std::vector<Eigen::Vector3f>& points, const GraspRequest& request,
+                  float across_body);
+
   Parameters parameters_;
   std::vector<Eigen::Vector3f> bucket_maxima_;
+  /** The points turned to face the camera, kept between calls for its memory. */
+  std::vector<Eigen::Vector3f> facing_points_;
 };
 
 }  // namespace pcl_grasp
