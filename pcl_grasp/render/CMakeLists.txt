@@ -4,11 +4,9 @@ pcl_grasp_add_module(render
   SOURCES
     src/camera.cpp
     src/canvas.cpp
-    src/classify_record.cpp
     src/confusion_matrix_figure.cpp
     src/evaluation_record.cpp
     src/grasp_verdict_annotations.cpp
-    src/json_reading.cpp
     src/object_figure.cpp
     src/object_figure_data.cpp
     src/object_sheet.cpp
