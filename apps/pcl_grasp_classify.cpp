@@ -111,7 +111,7 @@ classifyScenes(const std::vector<std::string>& inputs, const std::string& manife
   if (vm["no-sensor-origin"].as<bool>())
     throw ParameterError("--no-sensor-origin does not apply to --scene (a frame's camera is at its "
                          "origin unless --sensor-origin or its VIEWPOINT says otherwise)");
-  sensor_origin_options.validate();
+  const pcl_grasp::SensorOriginPolicy policy = sensor_origin_options.policy();
   pcl_grasp_apps::SceneClassifyOptions options;
   options.inputs = inputs;
   options.config_path = config_path;
@@ -122,9 +122,7 @@ classifyScenes(const std::vector<std::string>& inputs, const std::string& manife
   options.limits = limits;
   if (!vm["up"].defaulted())
     options.up = pcl_grasp::io::parseUpDirection(up);
-  if (vm.count("sensor-origin"))
-    options.sensor_origin =
-        pcl_grasp::io::parseVector3(vm["sensor-origin"].as<std::string>(), "--sensor-origin");
+  options.sensor_origin = policy.given;
   return pcl_grasp_apps::classifyScenes(options, kApp);
 }
 

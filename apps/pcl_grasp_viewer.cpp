@@ -308,7 +308,7 @@ drawScene(const std::vector<std::string>& inputs, const std::string& output,
                                         : "one frame at a time with --scene");
   if (vm["no-sensor-origin"].as<bool>())
     throw ParameterError("--no-sensor-origin does not apply to --scene");
-  sensor_origin.validate();
+  const pcl_grasp::SensorOriginPolicy policy = sensor_origin.policy();
   pcl_grasp_apps::SceneViewOptions options;
   options.file = inputs.front();
   options.output = output;
@@ -316,9 +316,7 @@ drawScene(const std::vector<std::string>& inputs, const std::string& output,
   options.model = model;
   if (!vm["up"].defaulted())
     options.up = pcl_grasp::io::parseUpDirection(up);
-  if (vm.count("sensor-origin"))
-    options.sensor_origin =
-        pcl_grasp::io::parseVector3(vm["sensor-origin"].as<std::string>(), "--sensor-origin");
+  options.sensor_origin = policy.given;
   options.panel_width = width;
   options.panel_height = height;
   options.show_timings = show_timings;
@@ -435,7 +433,7 @@ run(int argc, char** argv)
   if (scene)
     return drawScene(inputs, output, config_path, model, up,
                      sheet || confusion_mode || !result.empty() || vm.count("check") > 0, width,
-                     height, !no_timings, runner.sensor_origin, limits, vm);
+                     height, !no_timings, sensor_origin_options, limits, vm);
   if (confusion_mode) {
     if (!inputs.empty())
       throw ParameterError("--confusion takes no FILE arguments");

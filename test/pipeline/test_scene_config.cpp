@@ -43,7 +43,7 @@ TEST(SceneConfig, EveryKeyIsRead)
               "          min_inliers: 1000, pixel_step: 2, normal_tolerance_deg: 15}\n"
               "  objects: {min_height_m: 0.02, max_height_m: 0.4, cluster_tolerance_m: 0.02,\n"
               "            surface_tolerance_m: 0.005, min_cluster_points: 100,\n"
-              "            max_cluster_points: 20000, max_objects: 5}\n"
+              "            max_cluster_points: 20000, max_objects: 5, measure_along_table: false}\n"
               "  collision: {enabled: false, tolerance_m: 0.002, min_points: 5, headroom_m: 0.1}\n"
               "  max_unorganized_points: 5000\n",
       "/base");
@@ -63,6 +63,7 @@ TEST(SceneConfig, EveryKeyIsRead)
   EXPECT_EQ(scene.objects.min_cluster_points, 100u);
   EXPECT_EQ(scene.objects.max_cluster_points, 20000u);
   EXPECT_EQ(scene.max_objects, 5u);
+  EXPECT_FALSE(scene.objects.measure_along_table);
   EXPECT_FALSE(scene.check_collisions);
   EXPECT_EQ(scene.collision.tolerance, 0.002f);
   EXPECT_EQ(scene.collision.min_points, 5u);

@@ -142,6 +142,34 @@ TEST(TabletopObjectExtraction, ToleranceDecidesWhetherNeighboursAreOne)
   EXPECT_EQ(extract(scene.cloud, table, narrow).size(), 2u);
 }
 
+TEST(TabletopObjectExtraction, PartsAtDifferentHeightsJoinAlongTheTable)
+{
+  // A box with another floating 6 cm above it: 6 cm apart in space, touching seen from above.
+  const std::vector<SceneObject> objects = {
+      {pcl_grasp::synthetic::makeBox(0.08f, 0.08f, 0.05f), {0.f, 0.f}},
+      {pcl_grasp::synthetic::makeBox(0.08f, 0.08f, 0.05f), {0.f, 0.f}, 0.f, 0.11f}};
+  const auto scene = makeSyntheticScene(objects);
+  const TablePlane table = findTable(scene.cloud);
+  ASSERT_TRUE(table.found);
+  Extraction::Parameters parameters;
+  parameters.min_cluster_points = 100;
+  for (const bool organized : {true, false}) {
+    SCOPED_TRACE(organized ? "organized" : "unorganized");
+    auto cloud = scene.cloud;
+    if (!organized) {
+      auto flat = std::make_shared<Cloud>();
+      for (const auto& p : *scene.cloud)
+        if (p.getVector3fMap().allFinite())
+          flat->push_back(p);
+      cloud = flat;
+    }
+    parameters.measure_along_table = true;
+    EXPECT_EQ(extract(cloud, table, parameters).size(), 1u);
+    parameters.measure_along_table = false;
+    EXPECT_EQ(extract(cloud, table, parameters).size(), 2u);
+  }
+}
+
 TEST(TabletopObjectExtraction, OrganizedAndUnorganizedCloudsGiveTheSameObjects)
 {
   const auto scene = makeSyntheticScene(threeApart());

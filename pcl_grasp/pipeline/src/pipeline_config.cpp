@@ -330,6 +330,7 @@ readScene(const YAML::Node& node, const YAML::Node& root, const std::string& bas
       objects.max_height_m = o.get("max_height_m", objects.max_height_m);
       objects.cluster_tolerance_m = o.get("cluster_tolerance_m", objects.cluster_tolerance_m);
       objects.surface_tolerance_m = o.get("surface_tolerance_m", objects.surface_tolerance_m);
+      objects.measure_along_table = o.get("measure_along_table", objects.measure_along_table);
       objects.min_surface_points = countValue(o, "min_surface_points", objects.min_surface_points);
       objects.min_cluster_points = countValue(o, "min_cluster_points", objects.min_cluster_points);
       objects.max_cluster_points = countValue(o, "max_cluster_points", objects.max_cluster_points);

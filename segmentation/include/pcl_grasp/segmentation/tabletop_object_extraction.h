@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -25,6 +26,12 @@ struct TabletopObjectExtractionParameters
   /** Points closer than this are one object, m, > 0. 0.035: an open bowl's inside and outside
    * join across its rim; objects standing closer than this are reported as one. */
   float cluster_tolerance_m = 0.035f;
+  /** Measure the distances along the table, between the points seen from above (their
+   * footprints), rather than in space: the parts of one object at different heights join (an open
+   * bowl's inside and the strip of its outside below the rim, which a camera above the table sees
+   * apart by more than the tolerance), and so do objects stacked on each other, which touch
+   * anyway. Objects side by side are as far apart either way. */
+  bool measure_along_table = true;
   /** Organized: neighbouring pixels closer than this are one surface, m, in (0,
    * cluster_tolerance_m]. */
   float surface_tolerance_m = 0.01f;
@@ -40,8 +47,8 @@ struct TabletopObjectExtractionParameters
  * above the table's hull within a height range (pcl::ExtractPolygonalPrismData), then clusters of
  * them.
  *
- * Points closer than cluster_tolerance_m belong to one object (single linkage, as
- * pcl::EuclideanClusterExtraction defines a cluster):
+ * Points closer than cluster_tolerance_m (by default measured along the table: seen from above)
+ * belong to one object (single linkage, as pcl::EuclideanClusterExtraction defines a cluster):
  * - organized clouds: pcl::OrganizedConnectedComponentSegmentation with a
  *   pcl::EuclideanClusterComparator joins neighbouring pixels closer than surface_tolerance_m into
  *   surfaces, then surfaces closer than cluster_tolerance_m are joined. The two steps give the
@@ -116,6 +123,10 @@ private:
   clusterOrganized() const;
   std::vector<pcl::Indices>
   clusterUnorganized() const;
+  /** The point as the clustering measures it: seen from above (on the table's plane), or as it
+   * is. */
+  std::function<Eigen::Vector3f(const Eigen::Vector3f&)>
+  measuredPoint() const;
   TabletopObject
   describe(pcl::Indices indices) const;
 

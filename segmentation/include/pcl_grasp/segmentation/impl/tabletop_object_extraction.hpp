@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -154,6 +155,7 @@ std::vector<pcl::Indices>
 TabletopObjectExtraction<PointT>::clusterOrganized() const
 {
   const std::size_t width = input_->width;
+  const auto measured = measuredPoint();
   // The masked bounding rectangle of the points above the table: the rest of the image is NaN,
   // which the connected components skip.
   std::size_t u0 = width, u1 = 0, v0 = input_->height, v1 = 0;
@@ -198,8 +200,9 @@ TabletopObjectExtraction<PointT>::clusterOrganized() const
       const std::size_t u = static_cast<std::size_t>(k) % crop_width + u0,
                         v = static_cast<std::size_t>(k) / crop_width + v0;
       indices.push_back(static_cast<pcl::index_t>(v * width + u));
-      a = a.cwiseMin((*crop)[k].getVector3fMap());
-      b = b.cwiseMax((*crop)[k].getVector3fMap());
+      const Eigen::Vector3f q = measured((*crop)[k].getVector3fMap());
+      a = a.cwiseMin(q);
+      b = b.cwiseMax(q);
     }
     surfaces.push_back(std::move(indices));
     lo.push_back(a);
@@ -224,7 +227,7 @@ TabletopObjectExtraction<PointT>::clusterOrganized() const
                             std::vector<Eigen::Vector3f>& out) {
         out.clear();
         for (const auto k : from) {
-          const Eigen::Vector3f p = (*input_)[k].getVector3fMap();
+          const Eigen::Vector3f p = measured((*input_)[k].getVector3fMap());
           if (((p.array() >= lo[other].array() - tolerance) &&
                (p.array() <= hi[other].array() + tolerance))
                   .all())
@@ -253,14 +256,30 @@ TabletopObjectExtraction<PointT>::clusterOrganized() const
 }
 
 template <typename PointT>
+std::function<Eigen::Vector3f(const Eigen::Vector3f&)>
+TabletopObjectExtraction<PointT>::measuredPoint() const
+{
+  if (!parameters_.measure_along_table)
+    return [](const Eigen::Vector3f& p) { return p; };
+  Eigen::Vector3f u, v;
+  tabletop_detail::planeAxes(table_.normal(), u, v);
+  return [u, v](const Eigen::Vector3f& p) { return Eigen::Vector3f(u.dot(p), v.dot(p), 0.f); };
+}
+
+template <typename PointT>
 std::vector<pcl::Indices>
 TabletopObjectExtraction<PointT>::clusterUnorganized() const
 {
-  auto indices = std::make_shared<pcl::Indices>(above_);
-  auto tree = std::make_shared<pcl::search::KdTree<PointT>>(false);
-  pcl::EuclideanClusterExtraction<PointT> extraction;
-  extraction.setInputCloud(input_);
-  extraction.setIndices(indices);
+  // The points as the clustering measures them (seen from above, or as they are), in above_'s
+  // order: the clusters' indices map back through it.
+  const auto measured = measuredPoint();
+  auto points = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  points->resize(above_.size());
+  for (std::size_t k = 0; k < above_.size(); ++k)
+    (*points)[k].getVector3fMap() = measured((*input_)[above_[k]].getVector3fMap());
+  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>(false);
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
+  extraction.setInputCloud(points);
   extraction.setSearchMethod(tree);
   extraction.setClusterTolerance(parameters_.cluster_tolerance_m);
   extraction.setMinClusterSize(1);
@@ -268,8 +287,13 @@ TabletopObjectExtraction<PointT>::clusterUnorganized() const
   std::vector<pcl::PointIndices> found;
   extraction.extract(found);
   std::vector<pcl::Indices> clusters;
-  for (auto& cluster : found)
-    clusters.push_back(std::move(cluster.indices));
+  for (const auto& cluster : found) {
+    pcl::Indices indices;
+    indices.reserve(cluster.indices.size());
+    for (const auto k : cluster.indices)
+      indices.push_back(above_[k]);
+    clusters.push_back(std::move(indices));
+  }
   return clusters;
 }
 
