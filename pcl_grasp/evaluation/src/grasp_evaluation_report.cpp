@@ -20,6 +20,7 @@ const std::vector<std::string> kReasons = {"collision",    "contact",        "wi
 using io::jsonBool;
 using io::jsonNumber;
 using io::jsonString;
+using io::jsonVector;
 
 std::string
 rateJson(const GraspRate& rate)
@@ -60,13 +61,6 @@ pairJson(const GraspSummary& full, const GraspSummary& partial)
 }
 
 std::string
-vectorJson(const Eigen::Vector3f& v)
-{
-  return "[" + jsonNumber(v.x(), 5) + "," + jsonNumber(v.y(), 5) + "," + jsonNumber(v.z(), 5) +
-         "]";
-}
-
-std::string
 recordJson(const GraspRecord& r)
 {
   std::ostringstream out;
@@ -79,9 +73,9 @@ recordJson(const GraspRecord& r)
       << ",\"strategy\":" << jsonString(r.strategy) << ",\"success\":" << jsonBool(r.success)
       << ",\"reason\":" << jsonString(r.reason);
   if (r.has_grasp)
-    out << ",\"position\":" << vectorJson(r.grasp.position)
-        << ",\"approach\":" << vectorJson(r.grasp.approach())
-        << ",\"closing\":" << vectorJson(r.grasp.closing())
+    out << ",\"position\":" << jsonVector(r.grasp.position, 5)
+        << ",\"approach\":" << jsonVector(r.grasp.approach(), 5)
+        << ",\"closing\":" << jsonVector(r.grasp.closing(), 5)
         << ",\"width\":" << jsonNumber(r.grasp.width, 4);
   out << ",\"checks\":{";
   for (std::size_t c = 0; c < r.verdict.checks.size(); ++c) {

@@ -8,12 +8,7 @@ namespace
 using io::jsonBool;
 using io::jsonNumber;
 using io::jsonString;
-
-std::string
-vectorJson(const Eigen::Vector3f& v)
-{
-  return "[" + jsonNumber(v.x()) + "," + jsonNumber(v.y()) + "," + jsonNumber(v.z()) + "]";
-}
+using io::jsonVector;
 
 std::string
 perClassJson(const std::vector<std::string>& classes, const std::vector<double>& values)
@@ -27,8 +22,8 @@ perClassJson(const std::vector<std::string>& classes, const std::vector<double>&
 std::string
 graspJson(const Grasp& g)
 {
-  return "{\"position\":" + vectorJson(g.position) + ",\"approach\":" + vectorJson(g.approach()) +
-         ",\"closing\":" + vectorJson(g.closing()) + ",\"width\":" + jsonNumber(g.width) +
+  return "{\"position\":" + jsonVector(g.position) + ",\"approach\":" + jsonVector(g.approach()) +
+         ",\"closing\":" + jsonVector(g.closing()) + ",\"width\":" + jsonNumber(g.width) +
          ",\"score\":" + jsonNumber(g.score) + ",\"strategy\":" + jsonString(g.strategy) +
          ",\"feasible\":" + jsonBool(g.feasible) + "}";
 }
@@ -48,17 +43,15 @@ resultJson(const PipelineResult& result, const ResultJsonContext& context)
     out += ",\"probabilities\":" + perClassJson(result.classes, result.probabilities);
   out += ",\"grasp\":" + (result.has_grasp ? graspJson(result.grasp) : std::string("null"));
   out += ",\"sensor_origin\":" +
-         (result.sensor_origin ? vectorJson(*result.sensor_origin) : std::string("null"));
+         (result.sensor_origin ? jsonVector(*result.sensor_origin) : std::string("null"));
   out += ",\"sensor_origin_source\":" + jsonString(toString(context.sensor_origin_source));
-  out += ",\"up\":" + vectorJson(result.up);
+  out += ",\"up\":" + jsonVector(result.up);
   out += ",\"timings_ms\":{";
   for (std::size_t i = 0; i < result.timings_ms.size(); ++i)
     out += (i ? "," : "") + jsonString(result.timings_ms[i].first) + ":" +
            jsonNumber(result.timings_ms[i].second, 4);
-  out += "},\"warnings\":[";
-  for (std::size_t i = 0; i < result.warnings.size(); ++i)
-    out += (i ? "," : "") + jsonString(result.warnings[i]);
-  out += "],\"points\":{\"input\":" + std::to_string(result.input_points) +
+  out += "},\"warnings\":" + io::jsonStrings(result.warnings);
+  out += ",\"points\":{\"input\":" + std::to_string(result.input_points) +
          ",\"filtered\":" + std::to_string(result.filtered_points) + "}}";
   return out;
 }

@@ -8,21 +8,8 @@ namespace
 using io::jsonBool;
 using io::jsonNumber;
 using io::jsonString;
-
-std::string
-vectorJson(const Eigen::Vector3f& v)
-{
-  return "[" + jsonNumber(v.x()) + "," + jsonNumber(v.y()) + "," + jsonNumber(v.z()) + "]";
-}
-
-std::string
-stringsJson(const std::vector<std::string>& values)
-{
-  std::string out = "[";
-  for (std::size_t i = 0; i < values.size(); ++i)
-    out += (i ? "," : "") + jsonString(values[i]);
-  return out + "]";
-}
+using io::jsonStrings;
+using io::jsonVector;
 
 std::string
 timingsJson(const std::vector<std::pair<std::string, double>>& timings)
@@ -44,7 +31,7 @@ objectJson(const SceneObjectResult& object, bool with_indices)
       out += (i ? "," : "") + std::to_string(object.segment.indices[i]);
     out += "]";
   }
-  out += ",\"centroid\":" + vectorJson(object.segment.centroid) +
+  out += ",\"centroid\":" + jsonVector(object.segment.centroid) +
          ",\"height_m\":" + jsonNumber(object.segment.max_height_m);
   const PipelineResult& result = object.result;
   if (object.classified) {
@@ -59,14 +46,14 @@ objectJson(const SceneObjectResult& object, bool with_indices)
   out += ",\"grasp\":";
   if (object.has_grasp) {
     const Grasp& g = object.grasp;
-    out += "{\"position\":" + vectorJson(g.position) + ",\"approach\":" + vectorJson(g.approach()) +
-           ",\"closing\":" + vectorJson(g.closing()) + ",\"width\":" + jsonNumber(g.width) +
+    out += "{\"position\":" + jsonVector(g.position) + ",\"approach\":" + jsonVector(g.approach()) +
+           ",\"closing\":" + jsonVector(g.closing()) + ",\"width\":" + jsonNumber(g.width) +
            ",\"score\":" + jsonNumber(g.score) + ",\"strategy\":" + jsonString(g.strategy) +
            ",\"feasible\":" + jsonBool(g.feasible) + "}";
   }
   else
     out += "null";
-  out += ",\"warnings\":" + stringsJson(result.warnings);
+  out += ",\"warnings\":" + jsonStrings(result.warnings);
   if (!object.classified)
     out += ",\"error\":" + jsonString(object.error);
   return out + "}";
@@ -87,7 +74,7 @@ sceneResultJson(const SceneResult& result, const SceneJsonContext& context)
            jsonNumber(c[2], 9) + "," + jsonNumber(c[3], 9) +
            "],\"inliers\":" + std::to_string(result.table.inliers.size()) + ",\"hull\":[";
     for (std::size_t i = 0; i < result.table.hull.size(); ++i)
-      out += (i ? "," : "") + vectorJson(result.table.hull[i]);
+      out += (i ? "," : "") + jsonVector(result.table.hull[i]);
     out += "]}";
   }
   else
@@ -95,10 +82,10 @@ sceneResultJson(const SceneResult& result, const SceneJsonContext& context)
   out += ",\"objects\":[";
   for (std::size_t i = 0; i < result.objects.size(); ++i)
     out += (i ? "," : "") + objectJson(result.objects[i], context.with_indices);
-  out += "],\"sensor_origin\":" + vectorJson(result.sensor_origin) +
+  out += "],\"sensor_origin\":" + jsonVector(result.sensor_origin) +
          ",\"organized\":" + jsonBool(result.organized) +
          ",\"timings_ms\":" + timingsJson(result.timings_ms) +
-         ",\"warnings\":" + stringsJson(result.warnings) +
+         ",\"warnings\":" + jsonStrings(result.warnings) +
          ",\"points\":{\"input\":" + std::to_string(result.input_points) +
          ",\"finite\":" + std::to_string(result.finite_points) + "}}";
   return out;

@@ -137,6 +137,10 @@ private:
   segmentOrganized(TablePlane& table);
   void
   segmentUnorganized(TablePlane& table);
+  /** With enough inliers (min_inliers), the table is found: its plane refitted to them; else its
+   * problem says why and it has no inliers. */
+  bool
+  accept(TablePlane& table, const Eigen::Vector4f& chosen) const;
   /** Least-squares plane of the input's points at indices, turned like reference. */
   Eigen::Vector4f
   refit(const pcl::Indices& indices, const Eigen::Vector4f& reference) const;

@@ -1,8 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
+
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace pcl_grasp
 {
@@ -64,6 +67,24 @@ inline std::string
 jsonBool(bool value)
 {
   return value ? "true" : "false";
+}
+
+/** [x,y,z], each a jsonNumber of `digits` significant digits. */
+inline std::string
+jsonVector(const Eigen::Vector3f& v, int digits = 6)
+{
+  return "[" + jsonNumber(v.x(), digits) + "," + jsonNumber(v.y(), digits) + "," +
+         jsonNumber(v.z(), digits) + "]";
+}
+
+/** A JSON array of string literals. */
+inline std::string
+jsonStrings(const std::vector<std::string>& values)
+{
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i)
+    out += (i ? "," : "") + jsonString(values[i]);
+  return out + "]";
 }
 
 }  // namespace io

@@ -349,15 +349,8 @@ TablePlaneSegmentation<PointT>::segmentOrganized(TablePlane& table)
       }
     }
   }
-  if (table.inliers.size() < parameters_.min_inliers) {
-    table.problem = "the largest plane within the tilt limit has " +
-                    std::to_string(table.inliers.size()) + " points, under min_inliers = " +
-                    std::to_string(parameters_.min_inliers);
-    table.inliers.clear();
+  if (!accept(table, chosen))
     return;
-  }
-  table.coefficients = refit(table.inliers, chosen);
-  table.found = true;
 }
 
 template <typename PointT>
@@ -450,21 +443,30 @@ TablePlaneSegmentation<PointT>::segmentUnorganized(TablePlane& table)
     if (std::abs(chosen.head<3>().dot((*input_)[i].getVector3fMap()) + chosen[3]) <=
         parameters_.distance_threshold_m)
       table.inliers.push_back(i);
-  if (table.inliers.size() < parameters_.min_inliers) {
-    table.problem = "the largest plane within the tilt limit has " +
-                    std::to_string(table.inliers.size()) + " points, under min_inliers = " +
-                    std::to_string(parameters_.min_inliers);
-    table.inliers.clear();
+  if (!accept(table, chosen))
     return;
-  }
-  table.coefficients = refit(table.inliers, chosen);
-  table.found = true;
   // A subset bounds qhull's cost on a huge table.
   constexpr std::size_t kMaxHullPoints = 20000;
   const std::size_t stride = std::max<std::size_t>(1, table.inliers.size() / kMaxHullPoints);
   hull_candidates_.clear();
   for (std::size_t k = 0; k < table.inliers.size(); k += stride)
     hull_candidates_.push_back((*input_)[table.inliers[k]].getVector3fMap());
+}
+
+template <typename PointT>
+bool
+TablePlaneSegmentation<PointT>::accept(TablePlane& table, const Eigen::Vector4f& chosen) const
+{
+  if (table.inliers.size() < parameters_.min_inliers) {
+    table.problem = "the largest plane within the tilt limit has " +
+                    std::to_string(table.inliers.size()) + " points, under min_inliers = " +
+                    std::to_string(parameters_.min_inliers);
+    table.inliers.clear();
+    return false;
+  }
+  table.coefficients = refit(table.inliers, chosen);
+  table.found = true;
+  return true;
 }
 
 template <typename PointT>
