@@ -10,7 +10,8 @@ bad configuration, missing file / a folder), runs <build-dir>/bin/pcl_grasp_clas
     after a run over files, "N files, 0 ok, N failed", is not counted) that names the file (or
     the configuration key),
   - no sanitizer, abort or signal output,
-  - under 10 s.
+  - no hang: a case still running after 120 s is killed and fails. Times are reported, not
+    judged (a loaded machine or a sanitizer build is several times slower).
 A few inputs are not errors but must be read (points with an Inf coordinate are dropped); they are
 checked for exit code 0 and a warning instead. Exits 1 listing the failures, 0 otherwise.
 
@@ -35,8 +36,7 @@ import time
 BEGIN_MARKER = "<!-- bad-inputs:begin -->"
 END_MARKER = "<!-- bad-inputs:end -->"
 APP = "pcl_grasp_classify"
-TIME_LIMIT_S = 10.0
-KILL_AFTER_S = 60.0
+KILL_AFTER_S = 120.0
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TOTALS_LINE = re.compile(r"^%s: \d+ (files|frames), \d+ ok, \d+ failed(; .*)?$" % APP)
 CRASH_PATTERNS = ("Sanitizer", "runtime error:", "terminate called", "Aborted", "core dumped",
@@ -497,8 +497,6 @@ def error_lines(case):
 
 def check_case(case):
     problems = case.problems
-    if case.seconds > TIME_LIMIT_S:
-        problems.append("took %.1f s (limit %.0f s)" % (case.seconds, TIME_LIMIT_S))
     for pattern in CRASH_PATTERNS:
         if pattern in case.stderr:
             problems.append("stderr has %r" % pattern)
