@@ -14,6 +14,8 @@ option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(PCL_GRASP_BUILD_TESTS "Build the unit tests" ON)
 option(PCL_GRASP_BUILD_APPS "Build the command-line apps" ON)
 option(PCL_GRASP_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+# PCL_GRASP_BUILD_PYTHON (the pybind11 module, python/) is defined in cmake/pcl_grasp_python.cmake:
+# ON where Python 3 with its headers and numpy, and pybind11, are found.
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -28,6 +30,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(CMakePackageConfigHelpers)
 include(cmake/pcl_grasp_dependencies.cmake)
 include(cmake/pcl_grasp_module.cmake)
+include(cmake/pcl_grasp_python.cmake)
 
 # The modules bottom to top (docs/architecture.md); each folder defines its own target.
 add_subdirectory(pcl_grasp/core)
@@ -49,6 +52,9 @@ install(TARGETS pcl_grasp EXPORT pcl_grasp_targets)
 
 if(PCL_GRASP_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+if(PCL_GRASP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_grasp/models)

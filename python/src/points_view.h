@@ -1,0 +1,42 @@
+#pragma once
+
+#include <pybind11/numpy.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <cstddef>
+
+namespace pcl_grasp_python
+{
+/** An (N, 3) array of x, y, z in float32 or float64, any strides (C or Fortran order, a slice
+ * such as a[:, :3] of an (N, 4) array): where its values are, so that they can be read without
+ * the GIL. Made with the GIL held by viewPoints; holds a reference to the array, so the memory
+ * stays valid while the view lives (it must also be destroyed with the GIL held). */
+struct PointsView
+{
+  pybind11::array array;
+  const char* data = nullptr;
+  pybind11::ssize_t rows = 0;
+  pybind11::ssize_t row_stride = 0;     ///< bytes from one point to the next
+  pybind11::ssize_t column_stride = 0;  ///< bytes from x to y and from y to z
+  bool is_double = false;
+};
+
+/** The array (or anything numpy.asarray turns into one, such as a list of triples or Open3D's
+ * Vector3dVector) as a PointsView; `what` names the argument in messages. Throws
+ * pcl_grasp::InputError for a shape other than (N, 3), N = 0, a dtype other than float32 or
+ * float64 (in native byte order); lets numpy's own error through for an object it cannot turn
+ * into an array at all. GIL held. */
+PointsView
+viewPoints(const pybind11::handle& points, const char* what);
+
+/** Copies the rows with three finite coordinates into cloud (resized; its memory is reused) as
+ * an unorganised, dense cloud, and returns how many rows were dropped for a NaN or infinite
+ * coordinate: what the library's loader does to a file's points. Throws pcl_grasp::InputError if
+ * every row was dropped, or a finite coordinate lies beyond Pipeline::kMaxCoordinateM (naming
+ * the row). Needs no GIL. */
+std::size_t
+copyFinitePoints(const PointsView& view, pcl::PointCloud<pcl::PointXYZ>& cloud, const char* what);
+
+}  // namespace pcl_grasp_python

@@ -1,0 +1,173 @@
+#include "python_pipeline.h"
+
+#include "bindings.h"
+#include "points_view.h"
+#include "python_errors.h"
+#include "python_values.h"
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace py = pybind11;
+
+namespace pcl_grasp_python
+{
+namespace
+{
+namespace fs = std::filesystem;
+
+std::string
+chosenConfigPath(const std::optional<std::string>& config)
+{
+  const std::string path = config ? *config : pcl_grasp::defaultConfigPath();
+  requireExists(path);
+  return path;
+}
+
+pcl_grasp::PipelineConfig
+loadConfig(const std::string& path, const std::optional<std::string>& model,
+           const std::optional<pcl_grasp::GripperModel>& gripper)
+{
+  pcl_grasp::PipelineConfig config = pcl_grasp::loadPipelineConfig(path);
+  if (model) {
+    requireExists(*model);
+    config.model_folder = fs::absolute(*model).lexically_normal().string();
+  }
+  if (gripper) {
+    gripper->validate();
+    config.grasp_plan.gripper = *gripper;
+  }
+  return config;
+}
+
+/** What the app adds when its loader drops a file's non-finite points (same words). */
+std::string
+droppedWarning(std::size_t dropped)
+{
+  return std::to_string(dropped) + " points with a NaN or infinite coordinate were dropped";
+}
+}  // namespace
+
+PythonPipeline::PythonPipeline(const std::optional<std::string>& config,
+                               const std::optional<std::string>& model,
+                               const std::optional<pcl_grasp::GripperModel>& gripper)
+  : config_path_(chosenConfigPath(config)), config_(loadConfig(config_path_, model, gripper)),
+    pipeline_(config_)
+{}
+
+PythonResult
+PythonPipeline::classify(const py::handle& points, const py::handle& sensor_origin,
+                         const py::handle& up)
+{
+  const PointsView view = viewPoints(points, "points");
+  const std::optional<Eigen::Vector3f> origin = optionalVector3(sensor_origin, "sensor_origin");
+  pcl_grasp::UprightAlignmentParameters alignment = config_.alignment;
+  if (!up.is_none())
+    alignment.up = upDirection(up, "up");
+
+  PythonResult out;
+  out.sensor_origin_source =
+      origin ? pcl_grasp::SensorOriginSource::option : pcl_grasp::SensorOriginSource::none;
+  {
+    const py::gil_scoped_release release;
+    const std::lock_guard<std::mutex> lock(run_mutex_);
+    if (!input_ || input_.use_count() > 1)
+      input_ = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    const std::size_t dropped = copyFinitePoints(view, *input_, "points");
+    pipeline_.setAlignment(alignment);
+    out.result = pipeline_.run(input_, origin);
+    if (dropped > 0)
+      out.result.warnings.insert(out.result.warnings.begin(), droppedWarning(dropped));
+  }
+  return out;
+}
+
+std::vector<std::string>
+PythonPipeline::classes() const
+{
+  const auto& svm = pipeline_.getClassifier();
+  return svm ? svm->classes() : std::vector<std::string>{};
+}
+
+std::string
+PythonPipeline::signatureName() const
+{
+  const auto& signature = pipeline_.getSignature();
+  return signature ? signature->name() : std::string();
+}
+
+pcl_grasp::GripperModel
+PythonPipeline::gripper() const
+{
+  return pipeline_.getGraspPlanner()->getPlan().gripper;
+}
+
+void
+bindPipeline(py::module_& m)
+{
+  py::class_<PythonPipeline>(
+      m, "Pipeline",
+      "The whole chain for one segmented object: the configuration's filter stages, upright "
+      "alignment, shape signature, one-vs-rest classifier and grasp planner "
+      "(docs/pipeline.md).\n\n"
+      "config: a pipeline.yaml (str or path-like; default: the shipped "
+      "models/default/pipeline.yaml, see default_config_path()); model: a model bundle folder "
+      "that replaces the configuration's model; gripper: a GripperModel that replaces the "
+      "configuration's.\n\n"
+      "Raises FileNotFoundError for a config or model path that does not exist, ConfigError, "
+      "ModelError or ParameterError for one that cannot be used.\n\n"
+      "One Pipeline runs one classification at a time (a second thread calling the same one "
+      "waits); use one Pipeline per thread to run in parallel.")
+      .def(py::init([](const std::optional<fs::path>& config, const std::optional<fs::path>& model,
+                       const std::optional<pcl_grasp::GripperModel>& gripper) {
+             std::optional<std::string> config_path, model_path;
+             if (config)
+               config_path = config->string();
+             if (model)
+               model_path = model->string();
+             return std::make_unique<PythonPipeline>(config_path, model_path, gripper);
+           }),
+           py::arg("config") = py::none(), py::arg("model") = py::none(), py::kw_only(),
+           py::arg("gripper") = py::none())
+      .def("classify", &PythonPipeline::classify, py::arg("points"), py::kw_only(),
+           py::arg("sensor_origin") = py::none(), py::arg("up") = py::none(),
+           "Classifies one object and plans its grasp; returns a Result.\n\n"
+           "points: (N, 3) x, y, z in metres, float32 or float64, C or Fortran order or any "
+           "strides (or anything numpy.asarray makes one of, e.g. Open3D's pcd.points). Rows "
+           "with a NaN or infinite coordinate are dropped (Result.warnings says how many), as "
+           "pcl_grasp_classify drops them from a file. The values are copied once into the "
+           "pipeline's cloud.\n"
+           "sensor_origin: the camera position (x, y, z) in the points' frame, metres, or None "
+           "if not known; the grasp is then approached from the camera's side.\n"
+           "up: the object's up direction in the points' frame: three numbers or an axis name "
+           "('+Z', '-Y', ...); None: the configuration's alignment.up ((0, 0, 1) in the shipped "
+           "one).\n\n"
+           "The GIL is released while the pipeline runs.\n\n"
+           "Raises InputError (a ValueError) for an array of the wrong shape or dtype, an empty "
+           "or all-NaN one, coordinates beyond 1e5 m, or an object the pipeline cannot use; "
+           "ParameterError (a ValueError) for a bad sensor_origin or up.")
+      .def_property_readonly("config_path", &PythonPipeline::configPath,
+                             "The configuration file it was built from.")
+      .def_property_readonly("classes", &PythonPipeline::classes,
+                             "The classifier's classes, in its order.")
+      .def_property_readonly("signature", &PythonPipeline::signatureName,
+                             "The signature's name, e.g. 'ours'.")
+      .def_property_readonly("gripper", &PythonPipeline::gripper,
+                             "The GripperModel the grasps are planned for (a copy).")
+      .def_property_readonly(
+          "up", [](const PythonPipeline& p) { return toArray(p.config().alignment.up); },
+          "The configuration's up direction: what classify uses when up is None.")
+      .def_property_readonly(
+          "model_folder", [](const PythonPipeline& p) { return p.config().model_folder; },
+          "The model bundle folder in use.")
+      .def("__repr__", [](const PythonPipeline& p) {
+        return "Pipeline(config='" + p.configPath() + "', model='" + p.config().model_folder +
+               "', signature='" + p.signatureName() + "')";
+      });
+}
+
+}  // namespace pcl_grasp_python

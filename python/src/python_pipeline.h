@@ -1,0 +1,66 @@
+#pragma once
+
+#include "python_result.h"
+
+#include <pcl_grasp/grasping/gripper_model.h>
+#include <pcl_grasp/pipeline/pipeline.h>
+#include <pcl_grasp/pipeline/pipeline_config.h>
+
+#include <pybind11/pybind11.h>
+
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pcl_grasp_python
+{
+/** pcl_grasp.Pipeline: a Pipeline<pcl::PointXYZ> from a configuration file, run on numpy arrays.
+ *
+ * classify() converts the array into a cloud (the one copy: the pipeline needs PCL's 16-byte
+ * points) and runs the pipeline with the GIL released, so that threads with a Pipeline each run
+ * in parallel. The C++ Pipeline is for one thread at a time; a mutex makes a second thread that
+ * calls the same Pipeline wait instead of racing with the first. The input cloud is kept for the
+ * next call (unless the pipeline still holds it) so that a stream of arrays refills the same
+ * memory, as the pipeline does with its stages' clouds. */
+class PythonPipeline
+{
+public:
+  /** config: a pipeline.yaml (default: defaultConfigPath()); model: a bundle folder replacing the
+   * configuration's; gripper: replaces the configuration's. FileNotFound for a path that does not
+   * exist; ConfigError, ModelError, ParameterError as the library throws them. */
+  PythonPipeline(const std::optional<std::string>& config, const std::optional<std::string>& model,
+                 const std::optional<pcl_grasp::GripperModel>& gripper);
+
+  /** points: see viewPoints; sensor_origin: None or three numbers; up: None (the
+   * configuration's), an axis name or three numbers. GIL held on entry and exit. */
+  PythonResult
+  classify(const pybind11::handle& points, const pybind11::handle& sensor_origin,
+           const pybind11::handle& up);
+
+  const std::string&
+  configPath() const
+  {
+    return config_path_;
+  }
+  const pcl_grasp::PipelineConfig&
+  config() const
+  {
+    return config_;
+  }
+  std::vector<std::string>
+  classes() const;
+  std::string
+  signatureName() const;
+  pcl_grasp::GripperModel
+  gripper() const;
+
+private:
+  std::string config_path_;
+  pcl_grasp::PipelineConfig config_;
+  pcl_grasp::Pipeline<pcl::PointXYZ> pipeline_;
+  std::mutex run_mutex_;  ///< held (without the GIL) while pipeline_ and input_ are in use
+  pcl::PointCloud<pcl::PointXYZ>::Ptr input_;
+};
+
+}  // namespace pcl_grasp_python

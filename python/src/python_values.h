@@ -1,0 +1,34 @@
+#pragma once
+
+#include <pybind11/numpy.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <optional>
+
+namespace pcl_grasp_python
+{
+/** A float64 array of shape (3,). */
+pybind11::array_t<double>
+toArray(const Eigen::Vector3f& v);
+
+/** A float64 array of shape (rows, cols), in the matrix's own row and column order. */
+pybind11::array_t<double>
+toArray(const Eigen::Matrix3f& m);
+pybind11::array_t<double>
+toArray(const Eigen::Matrix4f& m);
+
+/** Three finite or non-finite numbers (any sequence or array of 3 numbers; what the library
+ * checks is left to it); None gives nullopt. Throws pcl_grasp::ParameterError "<what>: ..." for
+ * anything else. GIL held. */
+std::optional<Eigen::Vector3f>
+optionalVector3(const pybind11::handle& value, const char* what);
+
+/** An up direction: an axis name such as "+Y", the text "x,y,z" (io::parseUpDirection), or a
+ * sequence of three numbers. Throws pcl_grasp::ParameterError otherwise (a zero or non-finite
+ * vector is left to the alignment, which refuses it). GIL held. */
+Eigen::Vector3f
+upDirection(const pybind11::handle& value, const char* what);
+
+}  // namespace pcl_grasp_python
