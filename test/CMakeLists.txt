@@ -41,3 +41,6 @@ endif()
 
 add_subdirectory(install)
 add_subdirectory(fuzz)
+if(PCL_GRASP_BUILD_PYTHON AND TARGET pcl_grasp_apps_marker)
+  add_subdirectory(python)
+endif()

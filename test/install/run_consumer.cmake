@@ -19,3 +19,23 @@ if(NOT last_output MATCHES "consumer: ok")
   message(FATAL_ERROR "consumer printed: ${last_output}")
 endif()
 message(STATUS "${last_output}")
+
+if(PYTHON_EXECUTABLE)
+  set(site_packages ${prefix}/${PYTHON_INSTALL_DIR})
+  if(NOT EXISTS ${site_packages}/pcl_grasp/__init__.py)
+    message(FATAL_ERROR "cmake --install put no pcl_grasp package in ${site_packages}")
+  endif()
+  set(python_env PYTHONPATH=${site_packages} PCL_GRASP_INSTALL_PREFIX=${prefix})
+  if(PYTHON_PRELOAD)
+    list(APPEND python_env LD_PRELOAD=${PYTHON_PRELOAD})
+  endif()
+  # From the work folder (no build tree on sys.path), without the user's site-packages.
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=PCL_GRASP_DEFAULT_CONFIG ${python_env}
+                          ${PYTHON_EXECUTABLE} -s ${PYTHON_CHECK}
+                  WORKING_DIRECTORY ${WORK_DIR}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "python: ok")
+    message(FATAL_ERROR "the installed Python package failed (${rc}):\n${out}\n${err}")
+  endif()
+  message(STATUS "${out}")
+endif()

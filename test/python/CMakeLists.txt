@@ -1,0 +1,31 @@
+# The Python module's tests (pytest, Debian's python3-pytest): one CTest test per file,
+# python.<file>, run with the interpreter the module was built for and PYTHONPATH at the build
+# tree's package. They make their objects with the apps and compare with pcl_grasp_classify, so
+# they exist only where the apps are built.
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest"
+                RESULT_VARIABLE _pytest_missing OUTPUT_QUIET ERROR_QUIET)
+if(_pytest_missing)
+  message(WARNING "${Python3_EXECUTABLE} has no pytest (Debian: python3-pytest, installed by "
+                  "scripts/setup): the python.* tests will fail")
+endif()
+
+set(environment
+  "PYTHONPATH=${PCL_GRASP_PYTHON_BUILD_DIR}"
+  "PYTHONDONTWRITEBYTECODE=1"
+  "PCL_GRASP_BIN_DIR=${PROJECT_BINARY_DIR}/bin"
+  "PCL_GRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+if(PCL_GRASP_PYTHON_PRELOAD)
+  list(APPEND environment "LD_PRELOAD=${PCL_GRASP_PYTHON_PRELOAD}")
+endif()
+
+file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+foreach(file ${python_tests})
+  get_filename_component(name ${file} NAME_WE)
+  string(REGEX REPLACE "^test_" "" name ${name})
+  # -p no:cacheprovider: nothing written into the source tree.
+  add_test(NAME python.${name}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${environment}" LABELS python
+                                                 TIMEOUT 600)
+endforeach()

@@ -1,0 +1,54 @@
+"""Threads with a Pipeline each classify at the same time (the GIL is released while the pipeline
+runs) and get the results a single thread gets; threads sharing one Pipeline take turns."""
+
+import threading
+
+import pcl_grasp
+from conftest import comparable
+
+ROUNDS = 6
+
+
+def classify_rounds(pipeline, points, barrier, out):
+    barrier.wait()
+    out.extend(comparable(pipeline.classify(points).to_dict()) for _ in range(ROUNDS))
+
+
+def run_threads(pipelines, inputs):
+    barrier = threading.Barrier(len(inputs))
+    outputs = [[] for _ in inputs]
+    errors = []
+
+    def target(i):
+        try:
+            classify_rounds(pipelines[i], inputs[i], barrier, outputs[i])
+        except BaseException as e:  # reported below, not lost in the thread
+            errors.append(e)
+            barrier.abort()
+
+    threads = [threading.Thread(target=target, args=(i,)) for i in range(len(inputs))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors, errors
+    return outputs
+
+
+def test_two_threads_with_a_pipeline_each(objects):
+    inputs = [pcl_grasp.load(objects["mug"]), pcl_grasp.load(objects["bottle"])]
+    serial = pcl_grasp.Pipeline()
+    expected = [comparable(serial.classify(points).to_dict()) for points in inputs]
+    assert [e["class"] for e in expected] == ["mug", "bottle"]
+    outputs = run_threads([pcl_grasp.Pipeline(), pcl_grasp.Pipeline()], inputs)
+    for want, got in zip(expected, outputs):
+        assert got == [want] * ROUNDS
+
+
+def test_two_threads_sharing_one_pipeline_take_turns(objects):
+    inputs = [pcl_grasp.load(objects["plate"]), pcl_grasp.load(objects["mug"])]
+    shared = pcl_grasp.Pipeline()
+    expected = [comparable(shared.classify(points).to_dict()) for points in inputs]
+    outputs = run_threads([shared, shared], inputs)
+    for want, got in zip(expected, outputs):
+        assert got == [want] * ROUNDS
