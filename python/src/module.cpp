@@ -2,12 +2,18 @@
 #include "bindings.h"
 #include "python_errors.h"
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 PYBIND11_MODULE(_pcl_grasp, m)
 {
   m.doc() = "pcl_grasp's C++ library as the Python module pcl_grasp (import that instead).";
   m.attr("__version__") = PCL_GRASP_VERSION;
+  // pybind11 (2.10) looks numpy's C API up into a function-local static on first use. Done here,
+  // under the import lock, rather than in the first classify: two threads making that first call
+  // at once would deadlock (one holds the static's guard and waits for the GIL, the other holds
+  // the GIL and waits for the guard).
+  (void)pybind11::dtype::of<double>();
   pcl_grasp_python::registerErrors(m);
   pcl_grasp_python::bindGripperModel(m);
   pcl_grasp_python::bindGrasp(m);

@@ -4,6 +4,7 @@
 #include <pcl_grasp/pipeline/pipeline.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -42,12 +43,24 @@ valueAt(const char* p)
   return value;
 }
 
+constexpr float kMaxCoordinate = pcl_grasp::Pipeline<pcl::PointXYZ>::kMaxCoordinateM;
+
+[[noreturn]] void
+throwBeyondRange(const char* what, py::ssize_t row)
+{
+  throw InputError(std::string(what) + ": row " + std::to_string(row) + " lies beyond " +
+                   std::to_string(static_cast<long>(kMaxCoordinate)) +
+                   " m of the origin (are the points in metres?)");
+}
+
+/** Any row, any strides: the rows with three finite values into out[0, kept); returns kept.
+ * Finiteness is judged on the array's own values, the range (as the pipeline judges it) on the
+ * float ones: a float64 beyond float's range becomes infinite, and is out of range rather than
+ * dropped. */
 template <typename T>
 std::size_t
-copyRows(const PointsView& view, pcl::PointCloud<pcl::PointXYZ>& cloud, const char* what)
+copyCheckedRows(const PointsView& view, pcl::PointXYZ* out, const char* what)
 {
-  constexpr T kMax = static_cast<T>(pcl_grasp::Pipeline<pcl::PointXYZ>::kMaxCoordinateM);
-  cloud.resize(static_cast<std::size_t>(view.rows));
   std::size_t kept = 0;
   for (py::ssize_t i = 0; i < view.rows; ++i) {
     const char* row = view.data + i * view.row_stride;
@@ -55,17 +68,53 @@ copyRows(const PointsView& view, pcl::PointCloud<pcl::PointXYZ>& cloud, const ch
             z = valueAt<T>(row + 2 * view.column_stride);
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
       continue;
-    // Checked before the cast: a float64 beyond float's range would become infinite and be
-    // dropped silently.
-    if (std::abs(x) > kMax || std::abs(y) > kMax || std::abs(z) > kMax)
-      throw InputError(std::string(what) + ": row " + std::to_string(i) + " lies beyond " +
-                       std::to_string(static_cast<long>(kMax)) +
-                       " m of the origin (are the points in metres?)");
-    pcl::PointXYZ& point = cloud[kept++];
-    point.x = static_cast<float>(x);
-    point.y = static_cast<float>(y);
-    point.z = static_cast<float>(z);
+    float* point = out[kept++].data;
+    point[0] = static_cast<float>(x);
+    point[1] = static_cast<float>(y);
+    point[2] = static_cast<float>(z);
+    if (!(std::abs(point[0]) <= kMaxCoordinate && std::abs(point[1]) <= kMaxCoordinate &&
+          std::abs(point[2]) <= kMaxCoordinate))
+      throwBeyondRange(what, i);
   }
+  return kept;
+}
+
+/** Packed, aligned rows (C order, the common case) in two loops GCC vectorises: the conversion
+ * into out[0, rows), then whether every float (the padding, 1, included) is finite and in range,
+ * as a flag without a branch per value. False if not: copyCheckedRows then sorts the rows out. */
+template <typename T>
+bool
+copyPackedRowsInRange(const T* values, std::size_t rows, pcl::PointXYZ* out)
+{
+  if (rows == 0)
+    return true;
+  for (std::size_t i = 0; i < rows; ++i) {
+    float* point = out[i].data;
+    point[0] = static_cast<float>(values[3 * i]);
+    point[1] = static_cast<float>(values[3 * i + 1]);
+    point[2] = static_cast<float>(values[3 * i + 2]);
+  }
+  static_assert(sizeof(pcl::PointXYZ) == 4 * sizeof(float), "PointXYZ is x, y, z, padding");
+  const float* floats = out[0].data;
+  unsigned out_of_range = 0;  // |v| <= kMax fails for NaN and infinity too
+  for (std::size_t k = 0; k < 4 * rows; ++k)
+    out_of_range |= !(std::abs(floats[k]) <= kMaxCoordinate);
+  return out_of_range == 0;
+}
+
+template <typename T>
+std::size_t
+copyRows(const PointsView& view, pcl::PointCloud<pcl::PointXYZ>& cloud, const char* what)
+{
+  cloud.resize(static_cast<std::size_t>(view.rows));
+  const bool packed = view.row_stride == static_cast<py::ssize_t>(3 * sizeof(T)) &&
+                      view.column_stride == static_cast<py::ssize_t>(sizeof(T)) &&
+                      reinterpret_cast<std::uintptr_t>(view.data) % alignof(T) == 0;
+  const std::size_t rows = static_cast<std::size_t>(view.rows);
+  const std::size_t kept =
+      packed && copyPackedRowsInRange(reinterpret_cast<const T*>(view.data), rows, cloud.data())
+          ? rows
+          : copyCheckedRows<T>(view, cloud.data(), what);
   cloud.resize(kept);
   cloud.is_dense = true;
   cloud.sensor_origin_.setZero();
@@ -73,7 +122,7 @@ copyRows(const PointsView& view, pcl::PointCloud<pcl::PointXYZ>& cloud, const ch
   if (kept == 0)
     throw InputError(std::string(what) + ": all " + std::to_string(view.rows) +
                      " rows have a NaN or infinite coordinate");
-  return static_cast<std::size_t>(view.rows) - kept;
+  return rows - kept;
 }
 }  // namespace
 
@@ -91,7 +140,10 @@ viewPoints(const py::handle& points, const char* what)
     throw InputError(std::string(what) + ": expected float32 or float64 values, got " +
                      dtypeName(dtype) +
                      " (convert with .astype(numpy.float64))");
-  if (!dtype.attr("isnative").cast<bool>())
+  // '=' native, '|' not applicable, '<' or '>' explicit (numpy writes '=' for the machine's own).
+  const char order = dtype.byteorder();
+  constexpr char kNative = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ ? '<' : '>';
+  if (order != '=' && order != '|' && order != kNative)
     throw InputError(std::string(what) + ": values in non-native byte order (" +
                      dtypeName(dtype) +
                      "); convert with .astype(numpy.float64)");

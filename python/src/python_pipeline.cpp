@@ -74,6 +74,7 @@ PythonPipeline::classify(const py::handle& points, const py::handle& sensor_orig
       origin ? pcl_grasp::SensorOriginSource::option : pcl_grasp::SensorOriginSource::none;
   {
     const py::gil_scoped_release release;
+    const std::shared_lock<std::shared_mutex> no_construction(constructionMutex());
     const std::lock_guard<std::mutex> lock(run_mutex_);
     if (!input_ || input_.use_count() > 1)
       input_ = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
@@ -84,6 +85,13 @@ PythonPipeline::classify(const py::handle& points, const py::handle& sensor_orig
       out.result.warnings.insert(out.result.warnings.begin(), droppedWarning(dropped));
   }
   return out;
+}
+
+std::shared_mutex&
+PythonPipeline::constructionMutex()
+{
+  static std::shared_mutex mutex;
+  return mutex;
 }
 
 std::vector<std::string>
@@ -129,6 +137,8 @@ bindPipeline(py::module_& m)
                config_path = config->string();
              if (model)
                model_path = model->string();
+             const py::gil_scoped_release release;
+             const std::unique_lock<std::shared_mutex> alone(PythonPipeline::constructionMutex());
              return std::make_unique<PythonPipeline>(config_path, model_path, gripper);
            }),
            py::arg("config") = py::none(), py::arg("model") = py::none(), py::kw_only(),

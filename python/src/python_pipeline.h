@@ -10,6 +10,7 @@
 
 #include <mutex>
 #include <optional>
+#include <shared_mutex>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,13 @@ namespace pcl_grasp_python
  * in parallel. The C++ Pipeline is for one thread at a time; a mutex makes a second thread that
  * calls the same Pipeline wait instead of racing with the first. The input cloud is kept for the
  * next call (unless the pipeline still holds it) so that a stream of arrays refills the same
- * memory, as the pipeline does with its stages' clouds. */
+ * memory, as the pipeline does with its stages' clouds.
+ *
+ * Building a Pipeline loads its model bundle with libsvm, which switches the whole process's
+ * locale and back (setlocale is not thread-safe: two loads at once corrupt the heap, and a run
+ * formatting a message meanwhile reads a locale being freed). So construction, without the GIL,
+ * holds constructionMutex() exclusively and classify holds it shared: runs go on in parallel,
+ * a construction waits for them and they for it. */
 class PythonPipeline
 {
 public:
@@ -54,6 +61,10 @@ public:
   signatureName() const;
   pcl_grasp::GripperModel
   gripper() const;
+
+  /** See the class comment. */
+  static std::shared_mutex&
+  constructionMutex();
 
 private:
   std::string config_path_;

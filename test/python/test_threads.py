@@ -1,6 +1,8 @@
 """Threads with a Pipeline each classify at the same time (the GIL is released while the pipeline
 runs) and get the results a single thread gets; threads sharing one Pipeline take turns."""
 
+import subprocess
+import sys
 import threading
 
 import pcl_grasp
@@ -52,3 +54,36 @@ def test_two_threads_sharing_one_pipeline_take_turns(objects):
     outputs = run_threads([shared, shared], inputs)
     for want, got in zip(expected, outputs):
         assert got == [want] * ROUNDS
+
+
+FRESH_INTERPRETER = r"""
+import sys, threading
+import numpy as np
+import pcl_grasp
+
+points = {kind: pcl_grasp.load(path) for kind, path in zip(sys.argv[1::2], sys.argv[2::2])}
+barrier = threading.Barrier(len(points))
+labels = {}
+
+def target(kind):
+    barrier.wait()
+    pipeline = pcl_grasp.Pipeline()          # built at the same time as the others
+    labels[kind] = pipeline.classify(points[kind]).label   # first calls at the same time
+
+threads = [threading.Thread(target=target, args=(kind,)) for kind in points]
+for t in threads:
+    t.start()
+for t in threads:
+    t.join()
+print(" ".join(f"{kind}={labels.get(kind)}" for kind in points))
+"""
+
+
+def test_pipelines_built_and_first_used_in_threads_at_once(objects):
+    # In a fresh interpreter, so that nothing was initialised by an earlier call; the timeout
+    # only stops a deadlock from hanging the suite.
+    arguments = [str(a) for kind in ("mug", "bottle", "plate") for a in (kind, objects[kind])]
+    done = subprocess.run([sys.executable, "-c", FRESH_INTERPRETER] + arguments,
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["mug=mug", "bottle=bottle", "plate=plate"]
