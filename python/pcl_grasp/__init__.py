@@ -51,12 +51,3 @@ __all__ = [
     "signature_entry_names",
     "signature_names",
 ]
-
-# help() and repr() name the package users import, not the extension inside it.
-for _name in ("Grasp", "GripperModel", "Pipeline", "Result", "default_config_path", "load",
-              "signature", "signature_entry_names", "signature_names"):
-    try:
-        globals()[_name].__module__ = __name__
-    except (AttributeError, TypeError):
-        pass
-del _name

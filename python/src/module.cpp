@@ -5,6 +5,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+namespace py = pybind11;
+
 PYBIND11_MODULE(_pcl_grasp, m)
 {
   m.doc() = "pcl_grasp's C++ library as the Python module pcl_grasp (import that instead).";
@@ -15,10 +17,16 @@ PYBIND11_MODULE(_pcl_grasp, m)
   // the GIL and waits for the guard).
   (void)pybind11::dtype::of<double>();
   pcl_grasp_python::registerErrors(m);
+  // The classes and functions are defined as the package's (what help() and the signatures in
+  // docstrings name: pcl_grasp.Result rather than pcl_grasp._pcl_grasp.Result); the package
+  // re-exports them.
+  const py::object extension_name = m.attr("__name__");
+  m.attr("__name__") = "pcl_grasp";
   pcl_grasp_python::bindGripperModel(m);
   pcl_grasp_python::bindGrasp(m);
   pcl_grasp_python::bindResult(m);
   pcl_grasp_python::bindPipeline(m);
   pcl_grasp_python::bindIo(m);
   pcl_grasp_python::bindSignature(m);
+  m.attr("__name__") = extension_name;
 }

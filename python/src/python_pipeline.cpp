@@ -60,8 +60,8 @@ PythonPipeline::PythonPipeline(const std::optional<std::string>& config,
 {}
 
 PythonResult
-PythonPipeline::classify(const py::handle& points, const py::handle& sensor_origin,
-                         const py::handle& up)
+PythonPipeline::classify(const py::object& points, const py::object& sensor_origin,
+                         const py::object& up)
 {
   const PointsView view = viewPoints(points, "points");
   const std::optional<Eigen::Vector3f> origin = optionalVector3(sensor_origin, "sensor_origin");

@@ -42,8 +42,8 @@ public:
   /** points: see viewPoints; sensor_origin: None or three numbers; up: None (the
    * configuration's), an axis name or three numbers. GIL held on entry and exit. */
   PythonResult
-  classify(const pybind11::handle& points, const pybind11::handle& sensor_origin,
-           const pybind11::handle& up);
+  classify(const pybind11::object& points, const pybind11::object& sensor_origin,
+           const pybind11::object& up);
 
   const std::string&
   configPath() const

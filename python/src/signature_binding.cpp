@@ -25,8 +25,8 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 /** What pcl_grasp_features computes for a file: the object stood upright with its yaw
  * normalised (the frame the classifier is trained in), then the signature. */
 py::array_t<float>
-signature(const py::handle& points, const std::string& name, const py::handle& up,
-          const py::handle& sensor_origin)
+signature(const py::object& points, const std::string& name, const py::object& up,
+          const py::object& sensor_origin)
 {
   const PointsView view = viewPoints(points, "points");
   pcl_grasp::UprightAlignmentParameters alignment;

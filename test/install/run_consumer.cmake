@@ -27,7 +27,9 @@ if(PYTHON_EXECUTABLE)
   endif()
   set(python_env PYTHONPATH=${site_packages} PCL_GRASP_INSTALL_PREFIX=${prefix})
   if(PYTHON_PRELOAD)
-    list(APPEND python_env LD_PRELOAD=${PYTHON_PRELOAD})
+    # A sanitizer build: the ASan runtime preloaded into the uninstrumented interpreter, without
+    # the leak check in Python alone (why: test/python/CMakeLists.txt).
+    list(APPEND python_env LD_PRELOAD=${PYTHON_PRELOAD} "ASAN_OPTIONS=$ENV{ASAN_OPTIONS}:detect_leaks=0")
   endif()
   # From the work folder (no build tree on sys.path), without the user's site-packages.
   execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=PCL_GRASP_DEFAULT_CONFIG ${python_env}

@@ -14,8 +14,17 @@ set(environment
   "PYTHONDONTWRITEBYTECODE=1"
   "PCL_GRASP_BIN_DIR=${PROJECT_BINARY_DIR}/bin"
   "PCL_GRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+# A sanitizer build: Debian's interpreter is not instrumented, so the ASan runtime is preloaded
+# into it (the module and the libraries are instrumented and use it). LeakSanitizer is off in the
+# Python processes alone: the interpreter leaves hundreds of its own objects unfreed at exit by
+# design, reported with stacks that end in python3.11 frames without symbols, and a suppression
+# of those frames would also hide a leak in the module (every call into it comes from them). The
+# library's leaks are checked by the C++ tests, and the apps these tests run get the leak check
+# back (conftest.app_environment). Every other ASan and UBSan check stays on in the Python tests.
+set(environment_modification "")
 if(PCL_GRASP_PYTHON_PRELOAD)
   list(APPEND environment "LD_PRELOAD=${PCL_GRASP_PYTHON_PRELOAD}")
+  set(environment_modification "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
 
 file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
@@ -28,4 +37,8 @@ foreach(file ${python_tests})
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${environment}" LABELS python
                                                  TIMEOUT 600)
+  if(environment_modification)
+    set_tests_properties(python.${name} PROPERTIES
+                         ENVIRONMENT_MODIFICATION "${environment_modification}")
+  endif()
 endforeach()

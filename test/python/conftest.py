@@ -17,11 +17,18 @@ import pcl_grasp
 BIN_DIR = pathlib.Path(os.environ.get("PCL_GRASP_BIN_DIR", "build/bin"))
 
 
+# What test/python/CMakeLists.txt appends to ASAN_OPTIONS for the Python processes alone.
+PYTHON_ONLY_ASAN_OPTIONS = ":detect_leaks=0"
+
+
 def app_environment():
-    """The environment for the project's apps: without the sanitizer runtime that a sanitizer
-    build preloads into Python (the apps link their own; two would clash)."""
+    """The environment for the project's apps: in a sanitizer build, without the ASan runtime
+    preloaded into Python (the apps link their own; two would clash) and with the leak check that
+    is off for Python alone."""
     env = dict(os.environ)
     env.pop("LD_PRELOAD", None)
+    if env.get("ASAN_OPTIONS", "").endswith(PYTHON_ONLY_ASAN_OPTIONS):
+        env["ASAN_OPTIONS"] = env["ASAN_OPTIONS"][:-len(PYTHON_ONLY_ASAN_OPTIONS)]
     return env
 
 
