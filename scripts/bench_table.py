@@ -193,8 +193,10 @@ def targets(rows, args):
         values = [(a, b, rows[a][size] / rows[b][size]) for a, b in pairs]
         cells = ", ".join(f"{a} / {b} {r:.3g} ({1 / r:.2g}x)" for a, b, r in values)
         met = all(r <= limit for _, _, r in values)
-        out.append(f"- {pair_spec} at {size:,} points <= {limit:g} (at least {1 / limit:.2g}x "
-                   f"faster): **{'met' if met else 'not met'}** ({cells})")
+        meaning = (f"at least {1 / limit:.2g}x faster" if limit < 1
+                   else f"at most {100 * (limit - 1):.3g}% slower")
+        out.append(f"- {pair_spec} at {size:,} points <= {limit:g} ({meaning}): "
+                   f"**{'met' if met else 'not met'}** ({cells})")
     if args.max_exponent_excess is not None:
         worse = []
         for family, points in rows.items():
