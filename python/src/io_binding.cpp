@@ -42,24 +42,16 @@ pointsArray(Cloud::Ptr cloud)
                             points.empty() ? nullptr : points.front().data, keep_alive);
 }
 
-double
-unitScale(const std::variant<std::string, double>& units)
-{
-  if (const auto* name = std::get_if<std::string>(&units))
-    return pcl_grasp::io::parseUnitScale(*name);
-  return std::get<double>(units);
-}
-
 py::object
 load(const std::filesystem::path& path_argument, const std::variant<std::string, double>& units,
      const std::string& up, long long points, long long seed, bool return_sensor_origin)
 {
   const std::string path = path_argument.string();
   requireExists(path);
-  constexpr long long kMaxPoints = 100000000;  // pcl_grasp_features' bound on --points
-  if (points < 1 || points > kMaxPoints)
-    throw pcl_grasp::ParameterError("load: points must be in [1, " + std::to_string(kMaxPoints) +
-                                    "], got " + std::to_string(points));
+  if (points < 1 || points > kMaxMeshPoints)
+    throw pcl_grasp::ParameterError("load: points must be in [1, " +
+                                    std::to_string(kMaxMeshPoints) + "], got " +
+                                    std::to_string(points));
   if (seed < 0 || seed > static_cast<long long>(UINT32_MAX))
     throw pcl_grasp::ParameterError("load: seed must be in [0, 2^32 - 1], got " +
                                     std::to_string(seed));

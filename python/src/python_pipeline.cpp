@@ -5,12 +5,16 @@
 #include "python_errors.h"
 #include "python_values.h"
 
+#include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/pipeline/file_classification.h>
+
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <variant>
 
 namespace py = pybind11;
 
@@ -19,6 +23,15 @@ namespace pcl_grasp_python
 namespace
 {
 namespace fs = std::filesystem;
+
+std::size_t
+meshPoints(long long points)
+{
+  if (points < 1 || points > kMaxMeshPoints)
+    throw pcl_grasp::ParameterError("points must be in [1, " + std::to_string(kMaxMeshPoints) +
+                                    "], got " + std::to_string(points));
+  return static_cast<std::size_t>(points);
+}
 
 std::string
 chosenConfigPath(const std::optional<std::string>& config)
@@ -65,9 +78,7 @@ PythonPipeline::classify(const py::object& points, const py::object& sensor_orig
 {
   const PointsView view = viewPoints(points, "points");
   const std::optional<Eigen::Vector3f> origin = optionalVector3(sensor_origin, "sensor_origin");
-  pcl_grasp::UprightAlignmentParameters alignment = config_.alignment;
-  if (!up.is_none())
-    alignment.up = upDirection(up, "up");
+  const pcl_grasp::UprightAlignmentParameters alignment = alignmentWith(up);
 
   PythonResult out;
   out.sensor_origin_source =
@@ -85,6 +96,47 @@ PythonPipeline::classify(const py::object& points, const py::object& sensor_orig
       out.result.warnings.insert(out.result.warnings.begin(), droppedWarning(dropped));
   }
   return out;
+}
+
+PythonResult
+PythonPipeline::classifyFile(const std::string& path, double scale_to_m, std::size_t mesh_points,
+                             const py::object& up, const py::object& sensor_origin,
+                             bool ignore_file_sensor_origin)
+{
+  requireExists(path);
+  pcl_grasp::SensorOriginPolicy policy;
+  policy.given = optionalVector3(sensor_origin, "sensor_origin");
+  policy.ignore_file = ignore_file_sensor_origin;
+  if (policy.given && ignore_file_sensor_origin)
+    throw pcl_grasp::ParameterError(
+        "sensor_origin and ignore_file_sensor_origin=True exclude each other");
+  pcl_grasp::io::LoadOptions options;
+  options.mesh_points = mesh_points;
+  options.scale_to_m = scale_to_m;
+  pcl_grasp::io::validateLoadOptions(options);
+  const pcl_grasp::UprightAlignmentParameters alignment = alignmentWith(up);
+
+  PythonResult out;
+  {
+    const py::gil_scoped_release release;
+    const std::shared_lock<std::shared_mutex> no_construction(constructionMutex());
+    const std::lock_guard<std::mutex> lock(run_mutex_);
+    pipeline_.setAlignment(alignment);
+    pcl_grasp::FileClassification classified =
+        pcl_grasp::classifyFile(pipeline_, path, options, policy);
+    out.result = std::move(classified.result);
+    out.sensor_origin_source = classified.sensor_origin_source;
+  }
+  return out;
+}
+
+pcl_grasp::UprightAlignmentParameters
+PythonPipeline::alignmentWith(const py::object& up) const
+{
+  pcl_grasp::UprightAlignmentParameters alignment = config_.alignment;
+  if (!up.is_none())
+    alignment.up = upDirection(up, "up");
+  return alignment;
 }
 
 std::shared_mutex&
@@ -160,6 +212,29 @@ bindPipeline(py::module_& m)
            "Raises InputError (a ValueError) for an array of the wrong shape or dtype, an empty "
            "or all-NaN one, coordinates beyond 1e5 m, or an object the pipeline cannot use; "
            "ParameterError (a ValueError) for a bad sensor_origin or up.")
+      .def(
+          "classify_file",
+          [](PythonPipeline& p, const fs::path& path, const std::variant<std::string, double>& units,
+             const py::object& up, long long points, const py::object& sensor_origin,
+             bool ignore_file_sensor_origin) {
+            return p.classifyFile(path.string(), unitScale(units), meshPoints(points), up,
+                                  sensor_origin, ignore_file_sensor_origin);
+          },
+          py::arg("path"), py::kw_only(), py::arg("units") = "m", py::arg("up") = py::none(),
+          py::arg("points") = 5000, py::arg("sensor_origin") = py::none(),
+          py::arg("ignore_file_sensor_origin") = false,
+          "Classifies an object file (PCD, PLY, OBJ, STL, OFF) exactly as pcl_grasp_classify "
+          "does: Result.to_dict() is the app's JSON line for the file (without \"file\"), "
+          "sensor_origin_source included.\n\n"
+          "units: 'm', 'mm', 'cm' or a factor to metres; points: points sampled from a mesh; "
+          "up: the file's up direction, given to the alignment as the app's --up (so the grasp "
+          "is in the file's own frame; None: the configuration's); the camera position is the "
+          "PCD's VIEWPOINT (sensor_origin_source 'file') unless sensor_origin gives one in the "
+          "file's frame and units ('option', the app's --sensor-origin) or "
+          "ignore_file_sensor_origin=True ('none', --no-sensor-origin). Rows with a NaN are "
+          "dropped, and counted in the first warning. The GIL is released while it runs.\n\n"
+          "Raises FileNotFoundError for a path that does not exist, InputError (a ValueError) "
+          "for a file that cannot be read or used, ParameterError for bad options.")
       .def_property_readonly("config_path", &PythonPipeline::configPath,
                              "The configuration file it was built from.")
       .def_property_readonly("classes", &PythonPipeline::classes,

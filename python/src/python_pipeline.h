@@ -45,6 +45,15 @@ public:
   classify(const pybind11::object& points, const pybind11::object& sensor_origin,
            const pybind11::object& up);
 
+  /** A file as pcl_grasp_classify takes it (classifyFile): loaded with units and mesh_points, up
+   * given to the alignment (so the grasp is in the file's frame), the camera from the file's
+   * VIEWPOINT unless sensor_origin (file frame and units) is given or ignore_file_sensor_origin.
+   * FileNotFound for a path that does not exist. GIL held on entry and exit. */
+  PythonResult
+  classifyFile(const std::string& path, double scale_to_m, std::size_t mesh_points,
+               const pybind11::object& up, const pybind11::object& sensor_origin,
+               bool ignore_file_sensor_origin);
+
   const std::string&
   configPath() const
   {
@@ -67,6 +76,10 @@ public:
   constructionMutex();
 
 private:
+  /** The alignment with up (None: the configuration's). GIL held. */
+  pcl_grasp::UprightAlignmentParameters
+  alignmentWith(const pybind11::object& up) const;
+
   std::string config_path_;
   pcl_grasp::PipelineConfig config_;
   pcl_grasp::Pipeline<pcl::PointXYZ> pipeline_;

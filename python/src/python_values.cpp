@@ -88,4 +88,12 @@ upDirection(const py::handle& value, const char* what)
   return *up;
 }
 
+double
+unitScale(const std::variant<std::string, double>& units)
+{
+  if (const auto* name = std::get_if<std::string>(&units))
+    return pcl_grasp::io::parseUnitScale(*name);
+  return std::get<double>(units);
+}
+
 }  // namespace pcl_grasp_python

@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 
 #include <optional>
+#include <string>
+#include <variant>
 
 namespace pcl_grasp_python
 {
@@ -30,5 +32,13 @@ optionalVector3(const pybind11::handle& value, const char* what);
  * vector is left to the alignment, which refuses it). GIL held. */
 Eigen::Vector3f
 upDirection(const pybind11::handle& value, const char* what);
+
+/** Most points load() and classify_file() sample from a mesh (pcl_grasp_features' bound). */
+constexpr long long kMaxMeshPoints = 100000000;
+
+/** units: a name io::parseUnitScale takes ("m", "mm", "cm", "0.0254") or a factor to metres (the
+ * factor is checked by io::validateLoadOptions). */
+double
+unitScale(const std::variant<std::string, double>& units);
 
 }  // namespace pcl_grasp_python

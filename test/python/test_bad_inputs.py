@@ -115,6 +115,8 @@ def test_missing_files_are_file_not_found_errors(tmp_path, objects):
     assert caught.value.filename == str(tmp_path / "no_such.yaml")
     with pytest.raises(FileNotFoundError):
         pcl_grasp.Pipeline(model=tmp_path / "no_such_bundle")
+    with pytest.raises(FileNotFoundError):
+        pcl_grasp.Pipeline().classify_file(missing)
 
 
 def test_malformed_files_are_input_errors(tmp_path):
@@ -141,6 +143,16 @@ def test_malformed_files_are_input_errors(tmp_path):
 def test_bad_load_options_are_parameter_errors(objects, options, message):
     with pytest.raises(pcl_grasp.ParameterError, match=message):
         pcl_grasp.load(objects["mug"], **options)
+
+
+def test_bad_classify_file_options(objects, pipeline):
+    with pytest.raises(pcl_grasp.ParameterError, match="exclude each other"):
+        pipeline.classify_file(objects["mug"], sensor_origin=(1, 0, 0),
+                               ignore_file_sensor_origin=True)
+    with pytest.raises(pcl_grasp.ParameterError, match=r"points must be in \[1, "):
+        pipeline.classify_file(objects["mug"], points=0)
+    with pytest.raises(pcl_grasp.ParameterError, match="furlong"):
+        pipeline.classify_file(objects["mug"], units="furlong")
 
 
 def test_bad_configurations_are_config_errors(tmp_path):

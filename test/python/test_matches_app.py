@@ -103,3 +103,30 @@ def test_nan_rows_are_dropped_as_the_app_drops_them(objects, pipeline, tmp_path)
                                                                                       "file")
     assert mine == theirs
     assert result.input_points == len(points)
+
+
+def test_classify_file_is_the_apps_line_exactly(objects, pipeline, tmp_path):
+    run_app("pcl_grasp_scan", objects["bottle"], "--views", "1", "--seed", "5", "--organized",
+            "-o", tmp_path / "view")
+    (view,) = sorted(tmp_path.glob("view*.pcd"))
+    mug = np.asarray(pcl_grasp.load(objects["mug"]), dtype=np.float64)
+    lying_mm = tmp_path / "lying_mug_mm.pcd"
+    write_ascii_pcd(lying_mm, np.stack([mug[:, 0], mug[:, 2], -mug[:, 1]], axis=1) * 1000.0,
+                    viewpoint=(600.0, 50.0, 400.0))
+    cases = [  # (the app's options, classify_file's keywords)
+        ([objects["plate"]], dict()),
+        (["--points", "3000", objects["plate"]], dict(points=3000)),
+        ([view], dict()),  # organized, NaN for the misses; its VIEWPOINT
+        (["--no-sensor-origin", view], dict(ignore_file_sensor_origin=True)),
+        (["--sensor-origin", "0.3,0.6,0.2", view], dict(sensor_origin=(0.3, 0.6, 0.2))),
+        (["--up", "+Y", "--units", "mm", lying_mm], dict(up="+Y", units="mm")),
+    ]
+    for arguments, keywords in cases:
+        app_line = classify_app(*arguments)[0]
+        mine = pipeline.classify_file(arguments[-1], **keywords).to_dict()
+        assert comparable(mine) == comparable(app_line), arguments
+    assert app_line["sensor_origin_source"] == "file"
+    # The VIEWPOINT in millimetres reached the planner in metres, in the file's frame.
+    np.testing.assert_allclose(app_line["sensor_origin"], (0.6, 0.05, 0.4), rtol=1e-6)
+    assert classify_app(view)[0]["warnings"][0].endswith(
+        "points with a NaN or infinite coordinate were dropped")
