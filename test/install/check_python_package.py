@@ -3,6 +3,7 @@ installed package imports, uses the installed libraries and configuration, and c
 
 import os
 import pathlib
+import site
 
 import numpy as np
 
@@ -11,6 +12,10 @@ import pcl_grasp
 prefix = pathlib.Path(os.environ["PCL_GRASP_INSTALL_PREFIX"]).resolve()
 package = pathlib.Path(pcl_grasp.__file__).resolve()
 assert prefix in package.parents, f"imported {package}, not from {prefix}"
+# The folder cmake --install chose is one this interpreter searches by itself when installed with
+# that prefix (as /usr/local is for Debian's), so PYTHONPATH is needed only for other prefixes.
+searched = [pathlib.Path(p).resolve() for p in site.getsitepackages([str(prefix)])]
+assert package.parent.parent in searched, f"{package.parent.parent} is not one of {searched}"
 config = pathlib.Path(pcl_grasp.default_config_path()).resolve()
 assert prefix in config.parents, f"default configuration {config} is not the installed one"
 
