@@ -11,13 +11,16 @@
 //   pcl_grasp.Pipeline(config) on the same clouds as float64 (N, 3) C-order arrays (what
 //   np.asarray(pcd.points) gives an Open3D user), then result.label and result.grasp.position
 //   read as a caller would;
-// - BM_BindingOverhead/<config>/<object>/<points>: both in one loop, on the same cloud, each call
-//   timed (the thread's CPU time; everything runs on the calling thread): C++ run(cloud) and Python classify(points) by turns (which goes first
-//   alternates). Counters cpp_us and python_us: the medians of the calls' times; overhead_us: the
-//   median of the differences of the two calls of an iteration, i.e. what the binding adds to
+// - BM_BindingOverhead/<config>/<object>/<points>: both in one loop, each call timed on the
+//   thread's CPU clock (everything runs on the calling thread; another process taking the core
+//   does not count). An iteration is four calls, C++ run, Python classify, Python classify, C++
+//   run, on the two samples by turns, so that every call follows a call on the other sample, and
+//   each kind of call follows each kind once. (Paired calls on the same cloud do not work: the
+//   second runs on caches the first warmed, ~30% faster at 10k points, whichever of the two it
+//   is.) Counters cpp_us and python_us: per sample, the median of that kind of call's times,
+//   averaged over the two samples; overhead_us = python_us - cpp_us, what the binding adds to
 //   Pipeline::run (the array's conversion, the GIL, the Result); overhead_percent: overhead_us
-//   over cpp_us. Medians, so that a call disturbed by another process on this shared machine
-//   does not count;
+//   over cpp_us;
 // - BM_CppPipelineRun2Threads, BM_PythonClassify2Threads (target, mug, 10k points, wall time): two
 //   threads with a Pipeline each at once. The time per call of each thread equals one thread's if
 //   the two run in parallel (the GIL released) and doubles if they take turns (on an otherwise
@@ -194,37 +197,37 @@ BM_BindingOverhead(benchmark::State& state, const std::string& config, const std
     state.SkipWithError(e.what());
     return;
   }
-  std::vector<double> cpp_us, python_us, overhead_us;
+  // [kind][sample]: kind 0 C++, 1 Python.
+  std::array<std::array<std::vector<double>, 2>, 2> times_us;
   pcl_grasp::PipelineResult cpp_result;
-  std::string cpp_label, python_label;
-  std::size_t call = 0;
+  std::string python_label;
+  constexpr std::array<int, 4> kKinds = {0, 1, 1, 0};
   for (auto _ : state) {
-    const std::size_t i = call++ % 2;
-    double cpp = 0.0, python = 0.0;
-    for (int turn = 0; turn < 2; ++turn) {
-      if ((turn == 0) == (call % 4 < 2)) {
-        const double start = threadCpuMicroseconds();
-        cpp_result = pipeline->run(clouds[i]);
-        cpp = threadCpuMicroseconds() - start;
+    for (std::size_t call = 0; call < kKinds.size(); ++call) {
+      const std::size_t sample = call % 2;
+      const double start = threadCpuMicroseconds();
+      if (kKinds[call] == 0) {
+        cpp_result = pipeline->run(clouds[sample]);
+        times_us[0][sample].push_back(threadCpuMicroseconds() - start);
         benchmark::DoNotOptimize(cpp_result.grasp.position.data());
       }
       else {
-        const double start = threadCpuMicroseconds();
-        const py::object result = classify(inputs[i]);
+        const py::object result = classify(inputs[sample]);
         python_label = result.attr("label").cast<std::string>();
         const py::object position = result.attr("grasp").attr("position");
-        python = threadCpuMicroseconds() - start;
+        times_us[1][sample].push_back(threadCpuMicroseconds() - start);
         benchmark::DoNotOptimize(position.ptr());
       }
     }
-    cpp_us.push_back(cpp);
-    python_us.push_back(python);
-    overhead_us.push_back(python - cpp);
   }
-  state.counters["cpp_us"] = median(cpp_us);
-  state.counters["python_us"] = median(python_us);
-  state.counters["overhead_us"] = median(overhead_us);
-  state.counters["overhead_percent"] = 100.0 * median(overhead_us) / median(cpp_us);
+  const auto typical = [&](int kind) {
+    return 0.5 * (median(times_us[kind][0]) + median(times_us[kind][1]));
+  };
+  const double cpp_us = typical(0), python_us = typical(1);
+  state.counters["cpp_us"] = cpp_us;
+  state.counters["python_us"] = python_us;
+  state.counters["overhead_us"] = python_us - cpp_us;
+  state.counters["overhead_percent"] = 100.0 * (python_us - cpp_us) / cpp_us;
   state.SetLabel(cpp_result.label == python_label ? python_label : "labels differ");
 }
 
