@@ -11,6 +11,7 @@ pybind11_add_module(pcl_grasp_python MODULE NO_EXTRAS
   src/python_errors.cpp
   src/python_pipeline.cpp
   src/python_result.cpp
+  src/python_scene_result.cpp
   src/python_values.cpp
   src/signature_binding.cpp)
 target_link_libraries(pcl_grasp_python PRIVATE pcl_grasp::pipeline)

@@ -13,6 +13,8 @@ bindGrasp(pybind11::module_& m);
 void
 bindResult(pybind11::module_& m);
 void
+bindSceneResult(pybind11::module_& m);
+void
 bindPipeline(pybind11::module_& m);
 void
 bindIo(pybind11::module_& m);

@@ -25,6 +25,7 @@ PYBIND11_MODULE(_pcl_grasp, m)
   pcl_grasp_python::bindGripperModel(m);
   pcl_grasp_python::bindGrasp(m);
   pcl_grasp_python::bindResult(m);
+  pcl_grasp_python::bindSceneResult(m);
   pcl_grasp_python::bindPipeline(m);
   pcl_grasp_python::bindIo(m);
   pcl_grasp_python::bindSignature(m);

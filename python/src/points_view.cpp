@@ -124,29 +124,35 @@ copyRows(const PointsView& view, pcl::PointCloud<pcl::PointXYZ>& cloud, const ch
                      " rows have a NaN or infinite coordinate");
   return rows - kept;
 }
+
+/** points as a numpy array of float32 or float64 in native byte order (numpy.asarray of anything
+ * else first); InputError otherwise. */
+py::array
+floatArray(const py::handle& points, const char* what)
+{
+  py::array array = py::isinstance<py::array>(points)
+                        ? py::reinterpret_borrow<py::array>(points)
+                        : py::array(py::module_::import("numpy").attr("asarray")(points));
+  const py::dtype dtype = array.dtype();
+  if (dtype.kind() != 'f' || (dtype.itemsize() != 4 && dtype.itemsize() != 8))
+    throw InputError(std::string(what) + ": expected float32 or float64 values, got " +
+                     dtypeName(dtype) + " (convert with .astype(numpy.float64))");
+  // '=' native, '|' not applicable, '<' or '>' explicit (numpy writes '=' for the machine's own).
+  const char order = dtype.byteorder();
+  constexpr char kNative = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ ? '<' : '>';
+  if (order != '=' && order != '|' && order != kNative)
+    throw InputError(std::string(what) + ": values in non-native byte order (" +
+                     dtypeName(dtype) + "); convert with .astype(numpy.float64)");
+  return array;
+}
 }  // namespace
 
 PointsView
 viewPoints(const py::handle& points, const char* what)
 {
   PointsView view;
-  if (py::isinstance<py::array>(points))
-    view.array = py::reinterpret_borrow<py::array>(points);
-  else
-    view.array = py::module_::import("numpy").attr("asarray")(points);
+  view.array = floatArray(points, what);
   const py::array& array = view.array;
-  const py::dtype dtype = array.dtype();
-  if (dtype.kind() != 'f' || (dtype.itemsize() != 4 && dtype.itemsize() != 8))
-    throw InputError(std::string(what) + ": expected float32 or float64 values, got " +
-                     dtypeName(dtype) +
-                     " (convert with .astype(numpy.float64))");
-  // '=' native, '|' not applicable, '<' or '>' explicit (numpy writes '=' for the machine's own).
-  const char order = dtype.byteorder();
-  constexpr char kNative = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ ? '<' : '>';
-  if (order != '=' && order != '|' && order != kNative)
-    throw InputError(std::string(what) + ": values in non-native byte order (" +
-                     dtypeName(dtype) +
-                     "); convert with .astype(numpy.float64)");
   if (array.ndim() != 2 || array.shape(1) != 3)
     throw InputError(std::string(what) + ": expected an (N, 3) array of x, y, z, got shape " +
                      shapeText(array));
@@ -156,8 +162,49 @@ viewPoints(const py::handle& points, const char* what)
   view.rows = array.shape(0);
   view.row_stride = array.strides(0);
   view.column_stride = array.strides(1);
-  view.is_double = dtype.itemsize() == 8;
+  view.is_double = array.dtype().itemsize() == 8;
   return view;
+}
+
+FrameView
+viewFrame(const py::handle& points, const char* what)
+{
+  FrameView view;
+  view.array = floatArray(points, what);
+  const py::array& array = view.array;
+  const bool organized = array.ndim() == 3 && array.shape(2) == 3;
+  if (!organized && !(array.ndim() == 2 && array.shape(1) == 3))
+    throw InputError(std::string(what) +
+                     ": expected an (H, W, 3) organized frame or an (N, 3) array of x, y, z, got "
+                     "shape " + shapeText(array));
+  if (array.size() == 0)
+    throw InputError(std::string(what) + ": the array is empty (0 points)");
+  view.data = static_cast<const char*>(array.data());
+  view.height = organized ? array.shape(0) : 1;
+  view.width = organized ? array.shape(1) : array.shape(0);
+  view.image_row_stride = organized ? array.strides(0) : 0;
+  view.point_stride = array.strides(organized ? 1 : 0);
+  view.column_stride = array.strides(organized ? 2 : 1);
+  view.is_double = array.dtype().itemsize() == 8;
+  return view;
+}
+
+void
+copyFrame(const FrameView& view, pcl::PointCloud<pcl::PointXYZ>& cloud)
+{
+  cloud.resize(static_cast<std::size_t>(view.width), static_cast<std::size_t>(view.height));
+  pcl::PointXYZ* out = cloud.data();
+  for (py::ssize_t r = 0; r < view.height; ++r)
+    for (py::ssize_t c = 0; c < view.width; ++c, ++out) {
+      const char* p = view.data + r * view.image_row_stride + c * view.point_stride;
+      for (int k = 0; k < 3; ++k)
+        out->data[k] = view.is_double
+                           ? static_cast<float>(valueAt<double>(p + k * view.column_stride))
+                           : valueAt<float>(p + k * view.column_stride);
+    }
+  cloud.is_dense = false;
+  cloud.sensor_origin_.setZero();
+  cloud.sensor_orientation_.setIdentity();
 }
 
 std::size_t

@@ -39,4 +39,32 @@ viewPoints(const pybind11::handle& points, const char* what);
 std::size_t
 copyFinitePoints(const PointsView& view, pcl::PointCloud<pcl::PointXYZ>& cloud, const char* what);
 
+/** A whole camera frame given as an array: (H, W, 3) organized (a depth image's points, NaN where
+ * the camera measured nothing) or (N, 3), float32 or float64, any strides. Like PointsView, made
+ * with the GIL held and holding a reference to the array. */
+struct FrameView
+{
+  pybind11::array array;
+  const char* data = nullptr;
+  pybind11::ssize_t height = 1;            ///< image rows (1 for an (N, 3) array)
+  pybind11::ssize_t width = 0;             ///< image columns, or N
+  pybind11::ssize_t image_row_stride = 0;  ///< bytes from one image row to the next
+  pybind11::ssize_t point_stride = 0;      ///< bytes from one point to the next in a row
+  pybind11::ssize_t column_stride = 0;     ///< bytes from x to y and from y to z
+  bool is_double = false;
+};
+
+/** The array (or anything numpy.asarray turns into one) as a FrameView. Throws
+ * pcl_grasp::InputError for a shape other than (H, W, 3) or (N, 3), no points, a dtype other
+ * than float32 or float64 in native byte order. GIL held. */
+FrameView
+viewFrame(const pybind11::handle& points, const char* what);
+
+/** Every point of the frame into cloud, in row-major order (so that the scene's indices are the
+ * array's own: np.unravel_index(i, (H, W)) for an organized one), non-finite points kept as they
+ * are, as PCL keeps a depth image: width x height when organized, else N x 1; is_dense false;
+ * sensor_origin_ zero, sensor_orientation_ identity. Needs no GIL. */
+void
+copyFrame(const FrameView& view, pcl::PointCloud<pcl::PointXYZ>& cloud);
+
 }  // namespace pcl_grasp_python

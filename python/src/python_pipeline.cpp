@@ -7,6 +7,7 @@
 
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/pipeline/file_classification.h>
+#include <pcl_grasp/pipeline/scene_config.h>
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -53,6 +54,18 @@ loadConfig(const std::string& path, const std::optional<std::string>& model,
   if (gripper) {
     gripper->validate();
     config.grasp_plan.gripper = *gripper;
+  }
+  // The objects of a frame go through the scene section's own pipeline: the same model and
+  // gripper there (as pcl_grasp_classify --scene --model does).
+  if ((model || gripper) && config.scene && config.scene->object_pipeline) {
+    auto scene = std::make_shared<pcl_grasp::SceneConfig>(*config.scene);
+    auto objects = std::make_shared<pcl_grasp::PipelineConfig>(*scene->object_pipeline);
+    if (model)
+      objects->model_folder = config.model_folder;
+    if (gripper)
+      objects->grasp_plan.gripper = *gripper;
+    scene->object_pipeline = objects;
+    config.scene = scene;
   }
   return config;
 }
@@ -128,6 +141,59 @@ PythonPipeline::classifyFile(const std::string& path, double scale_to_m, std::si
     out.sensor_origin_source = classified.sensor_origin_source;
   }
   return out;
+}
+
+PythonSceneResult
+PythonPipeline::classifyScene(const py::object& points, const py::object& sensor_origin,
+                              const py::object& sensor_orientation, const py::object& up)
+{
+  const FrameView view = viewFrame(points, "points");
+  const std::optional<Eigen::Vector3f> origin = optionalVector3(sensor_origin, "sensor_origin");
+  const std::optional<Eigen::Quaternionf> orientation =
+      optionalOrientation(sensor_orientation, "sensor_orientation");
+  std::optional<Eigen::Vector3f> table_up =
+      config_.scene ? config_.scene->table.expected_up : pcl_grasp::SceneConfig{}.table.expected_up;
+  if (!up.is_none())
+    table_up = upDirection(up, "up");
+
+  PythonSceneResult out;
+  {
+    const py::gil_scoped_release release;
+    pcl_grasp::ScenePipeline<pcl::PointXYZ>& scene = scenePipeline();
+    const std::shared_lock<std::shared_mutex> no_construction(constructionMutex());
+    const std::lock_guard<std::mutex> lock(run_mutex_);
+    if (scene.getSceneConfig().table.expected_up != table_up) {
+      pcl_grasp::SceneConfig changed = scene.getSceneConfig();
+      changed.table.expected_up = table_up;
+      scene.setSceneConfig(changed);
+    }
+    if (!frame_ || frame_.use_count() > 1)
+      frame_ = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    copyFrame(view, *frame_);
+    if (origin)
+      frame_->sensor_origin_.head<3>() = *origin;
+    if (orientation)
+      frame_->sensor_orientation_ = *orientation;
+    out.result = scene.run(frame_);
+  }
+  return out;
+}
+
+pcl_grasp::ScenePipeline<pcl::PointXYZ>&
+PythonPipeline::scenePipeline()
+{
+  {
+    const std::lock_guard<std::mutex> lock(run_mutex_);
+    if (scene_)
+      return *scene_;
+  }
+  // Loads a bundle: alone, as a construction (the class comment says why); the run mutex after
+  // it, in the order classify takes them.
+  const std::unique_lock<std::shared_mutex> alone(constructionMutex());
+  const std::lock_guard<std::mutex> lock(run_mutex_);
+  if (!scene_)
+    scene_ = std::make_unique<pcl_grasp::ScenePipeline<pcl::PointXYZ>>(config_);
+  return *scene_;
 }
 
 pcl_grasp::UprightAlignmentParameters
@@ -235,6 +301,33 @@ bindPipeline(py::module_& m)
           "dropped, and counted in the first warning. The GIL is released while it runs.\n\n"
           "Raises FileNotFoundError for a path that does not exist, InputError (a ValueError) "
           "for a file that cannot be read or used, ParameterError for bad options.")
+      .def("classify_scene", &PythonPipeline::classifyScene, py::arg("points"), py::kw_only(),
+           py::arg("sensor_origin") = py::none(), py::arg("sensor_orientation") = py::none(),
+           py::arg("up") = py::none(),
+           "Finds the table and the objects on it in a whole depth-camera frame, classifies each "
+           "and plans its grasp, checked against the table and the other objects "
+           "(ScenePipeline, the configuration's scene: section; docs/scenes.md); returns a "
+           "SceneResult. SceneResult.to_dict(indices=True) is pcl_grasp_classify --scene "
+           "--indices's JSON line for the same frame (without \"file\").\n\n"
+           "points: an (H, W, 3) organized frame (a depth image's points, NaN where the camera "
+           "saw nothing: the fast path) or an (N, 3) array, metres, float32 or float64, any "
+           "order. Every point is kept, NaN ones too, so that each SceneObject.indices index the "
+           "array (row-major: numpy.unravel_index(indices, (H, W))).\n"
+           "sensor_origin, sensor_orientation: the camera's pose in the points' frame, as a PCD's "
+           "VIEWPOINT gives it to the app: its position (three numbers) and its orientation, a "
+           "quaternion (w, x, y, z) or a 3x3 rotation matrix (camera to points' frame); None: "
+           "(0, 0, 0) and the identity, the frame is the camera's own. An organized frame's "
+           "normals are estimated in the camera's frame, so a frame in another needs both.\n"
+           "up: the table's expected up in the points' frame (three numbers or an axis name); "
+           "None: the configuration's scene.table.up ((0, -1, 0) in the shipped one: a Kinect "
+           "or RealSense driver's camera frame has +Y down).\n\n"
+           "The grasps, centroids and table are in the points' frame. A frame without a table or "
+           "without objects is not an error: SceneResult.warnings says so. The GIL is released "
+           "while it runs.\n\n"
+           "Raises InputError (a ValueError) for an array of the wrong shape or dtype, an empty "
+           "one, a point beyond 1e5 m or a non-finite sensor_origin; ParameterError for a bad "
+           "sensor_origin, sensor_orientation or up. (A scene: section that cannot be used is "
+           "the constructor's ConfigError.)")
       .def_property_readonly("config_path", &PythonPipeline::configPath,
                              "The configuration file it was built from.")
       .def_property_readonly("classes", &PythonPipeline::classes,

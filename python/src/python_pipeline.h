@@ -1,13 +1,16 @@
 #pragma once
 
 #include "python_result.h"
+#include "python_scene_result.h"
 
 #include <pcl_grasp/grasping/gripper_model.h>
 #include <pcl_grasp/pipeline/pipeline.h>
 #include <pcl_grasp/pipeline/pipeline_config.h>
+#include <pcl_grasp/pipeline/scene_pipeline.h>
 
 #include <pybind11/pybind11.h>
 
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <shared_mutex>
@@ -54,6 +57,16 @@ public:
                const pybind11::object& up, const pybind11::object& sensor_origin,
                bool ignore_file_sensor_origin);
 
+  /** A whole frame through a ScenePipeline<pcl::PointXYZ> of the configuration (its scene:
+   * section), built at the first call: points (H, W, 3) organized or (N, 3), see viewFrame; every
+   * point kept, so that the objects' indices are the array's; sensor_origin and
+   * sensor_orientation: the camera's pose in the points' frame (None: the origin and identity, a
+   * camera frame; see optionalOrientation); up: None (the configuration's scene.table.up) or
+   * the table's expected up. GIL held on entry and exit. */
+  PythonSceneResult
+  classifyScene(const pybind11::object& points, const pybind11::object& sensor_origin,
+                const pybind11::object& sensor_orientation, const pybind11::object& up);
+
   const std::string&
   configPath() const
   {
@@ -76,6 +89,10 @@ public:
   constructionMutex();
 
 private:
+  /** scene_, built if it is not yet. GIL released. */
+  pcl_grasp::ScenePipeline<pcl::PointXYZ>&
+  scenePipeline();
+
   /** The alignment with up (None: the configuration's). GIL held. */
   pcl_grasp::UprightAlignmentParameters
   alignmentWith(const pybind11::object& up) const;
@@ -85,6 +102,9 @@ private:
   pcl_grasp::Pipeline<pcl::PointXYZ> pipeline_;
   std::mutex run_mutex_;  ///< held (without the GIL) while pipeline_ and input_ are in use
   pcl::PointCloud<pcl::PointXYZ>::Ptr input_;
+  /** Built by the first classifyScene (constructionMutex held), then used under run_mutex_. */
+  std::unique_ptr<pcl_grasp::ScenePipeline<pcl::PointXYZ>> scene_;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr frame_;
 };
 
 }  // namespace pcl_grasp_python

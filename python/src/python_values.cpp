@@ -70,6 +70,47 @@ optionalVector3(const py::handle& value, const char* what)
                          static_cast<float>(r(2)));
 }
 
+std::optional<Eigen::Quaternionf>
+optionalOrientation(const py::handle& value, const char* what)
+{
+  if (value.is_none())
+    return std::nullopt;
+  const std::string expected = std::string(what) +
+                               ": expected a quaternion (w, x, y, z), a 3x3 rotation matrix or "
+                               "None";
+  if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value))
+    throw pcl_grasp::ParameterError(expected + ", got a string");
+  py::array_t<double> array;
+  try {
+    array = py::module_::import("numpy").attr("asarray")(value, "dtype"_a = "float64");
+  }
+  catch (const py::error_already_set& e) {
+    throw pcl_grasp::ParameterError(expected + " (" + e.what() + ")");
+  }
+  if (array.ndim() == 1 && array.shape(0) == 4) {
+    const auto r = array.unchecked<1>();
+    const Eigen::Quaterniond q(r(0), r(1), r(2), r(3));
+    if (!q.coeffs().allFinite() || q.norm() < 1e-6)
+      throw pcl_grasp::ParameterError(std::string(what) +
+                                      ": the quaternion must be finite and not zero");
+    return q.normalized().cast<float>();
+  }
+  if (array.ndim() == 2 && array.shape(0) == 3 && array.shape(1) == 3) {
+    const auto r = array.unchecked<2>();
+    Eigen::Matrix3d m;
+    for (py::ssize_t i = 0; i < 3; ++i)
+      for (py::ssize_t j = 0; j < 3; ++j)
+        m(i, j) = r(i, j);
+    if (!m.allFinite() || !(m.transpose() * m).isIdentity(1e-4) || m.determinant() <= 0.0)
+      throw pcl_grasp::ParameterError(std::string(what) +
+                                      ": the 3x3 matrix is not a rotation (orthonormal, "
+                                      "determinant 1)");
+    return Eigen::Quaterniond(m).normalized().cast<float>();
+  }
+  throw pcl_grasp::ParameterError(expected + ", got " + std::to_string(array.size()) +
+                                  " values in " + std::to_string(array.ndim()) + " dimensions");
+}
+
 Eigen::Vector3f
 upDirection(const py::handle& value, const char* what)
 {

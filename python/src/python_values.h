@@ -27,6 +27,13 @@ toArray(const Eigen::Matrix4f& m);
 std::optional<Eigen::Vector3f>
 optionalVector3(const pybind11::handle& value, const char* what);
 
+/** A camera's orientation (camera -> points' frame): a quaternion (w, x, y, z), as PCL's VIEWPOINT
+ * and sensor_orientation_ give it, or a 3x3 rotation matrix; None gives nullopt. Throws
+ * pcl_grasp::ParameterError for anything else, a zero or non-finite quaternion, or a matrix that
+ * is not a rotation. GIL held. */
+std::optional<Eigen::Quaternionf>
+optionalOrientation(const pybind11::handle& value, const char* what);
+
 /** An up direction: an axis name such as "+Y", the text "x,y,z" (io::parseUpDirection), or a
  * sequence of three numbers. Throws pcl_grasp::ParameterError otherwise (a zero or non-finite
  * vector is left to the alignment, which refuses it). GIL held. */

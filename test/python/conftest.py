@@ -8,6 +8,9 @@ import json
 import os
 import pathlib
 import subprocess
+import sys
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -67,6 +70,38 @@ def write_ascii_pcd(path, points, viewpoint=None):
               f"DATA ascii\n")
     rows = "\n".join(" ".join(f"{v:.9g}" for v in row) for row in points)
     pathlib.Path(path).write_text(header + rows + "\n")
+
+
+def released_while(call, attempts=50):
+    """Whether another thread ran Python code while call() was in the library. Thread switches
+    are switched off (a switch interval of an hour), so that the other thread can only run when
+    this one gives the GIL up; it gives it back at once (time.sleep(0)) so that this one never
+    waits. Nothing is timed: the counter either moves during a call or it does not."""
+    counter = [0]
+    stop = threading.Event()
+
+    def count():
+        while not stop.is_set():
+            counter[0] += 1
+            time.sleep(0)
+
+    previous = sys.getswitchinterval()
+    sys.setswitchinterval(3600)
+    thread = threading.Thread(target=count)
+    thread.start()
+    try:
+        while counter[0] == 0:
+            time.sleep(0.001)
+        for _ in range(attempts):
+            before = counter[0]
+            call()
+            if counter[0] != before:
+                return True
+        return False
+    finally:
+        stop.set()
+        sys.setswitchinterval(previous)
+        thread.join()
 
 
 @pytest.fixture(scope="session")

@@ -5,10 +5,9 @@ thread runs Python code meanwhile)."""
 import subprocess
 import sys
 import threading
-import time
 
 import pcl_grasp
-from conftest import comparable
+from conftest import comparable, released_while
 
 ROUNDS = 6
 
@@ -89,38 +88,6 @@ def test_pipelines_built_and_first_used_in_threads_at_once(objects):
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     assert done.stdout.split() == ["mug=mug", "bottle=bottle", "plate=plate"]
-
-
-def released_while(call, attempts=50):
-    """Whether another thread ran Python code while call() was in the library. Thread switches
-    are switched off (a switch interval of an hour), so that the other thread can only run when
-    this one gives the GIL up; it gives it back at once (time.sleep(0)) so that this one never
-    waits. Nothing is timed: the counter either moves during a call or it does not."""
-    counter = [0]
-    stop = threading.Event()
-
-    def count():
-        while not stop.is_set():
-            counter[0] += 1
-            time.sleep(0)
-
-    previous = sys.getswitchinterval()
-    sys.setswitchinterval(3600)
-    thread = threading.Thread(target=count)
-    thread.start()
-    try:
-        while counter[0] == 0:
-            time.sleep(0.001)
-        for _ in range(attempts):
-            before = counter[0]
-            call()
-            if counter[0] != before:
-                return True
-        return False
-    finally:
-        stop.set()
-        sys.setswitchinterval(previous)
-        thread.join()
 
 
 def test_the_gil_is_released_while_the_library_runs(objects, pipeline):
