@@ -52,6 +52,13 @@ if(PCL_GRASP_BUILD_APPS)
   add_subdirectory(apps)
 endif()
 
+# The ROS 1 node and nodelet (docs/ros.md): PCL_GRASP_BUILD_ROS is ON where Debian's ROS packages
+# are found (scripts/setup installs them).
+include(cmake/pcl_grasp_ros.cmake)
+if(PCL_GRASP_BUILD_ROS)
+  add_subdirectory(ros)
+endif()
+
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_grasp/models)
 
 configure_package_config_file(cmake/pcl_grasp-config.cmake.in

@@ -13,6 +13,8 @@ target_compile_definitions(pcl_grasp_test_support PUBLIC
 # One binary per test file, test/<module>/test_<stage>.cpp -> pcl_grasp_test_<module>_<stage>, so
 # that a broken file blocks only its own tests; tests are named <module>.<Suite>.<Case> in CTest.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+# test/ros/ needs ROS and registers its own (below).
+list(FILTER test_sources EXCLUDE REGEX ".*/ros/test_[^/]*\\.cpp$")
 foreach(source ${test_sources})
   get_filename_component(stage ${source} NAME_WE)
   get_filename_component(module_dir ${source} DIRECTORY)
@@ -41,3 +43,6 @@ endif()
 
 add_subdirectory(install)
 add_subdirectory(fuzz)
+if(PCL_GRASP_BUILD_ROS)
+  add_subdirectory(ros)
+endif()
