@@ -13,8 +13,8 @@ pcl_grasp_add_module(pipeline
     src/scene_pipeline.cpp
     src/scene_result_json.cpp
     src/sensor_origin.cpp
-  DEPENDS pcl_grasp_segmentation pcl_grasp_grasping pcl_grasp_classifiers pcl_grasp_features pcl_grasp_io
-          pcl_grasp_filters pcl_grasp_core yaml-cpp)
+  DEPENDS pcl_grasp_segmentation pcl_grasp_grasping pcl_grasp_classifiers pcl_grasp_features
+          pcl_grasp_io pcl_grasp_filters pcl_grasp_core yaml-cpp)
 # The source tree's models, the last place defaultConfigPath() looks (after an install's).
 target_compile_definitions(pcl_grasp_pipeline PRIVATE
   PCL_GRASP_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
