@@ -63,7 +63,11 @@ markerSnapshot(const visualization_msgs::MarkerArray& markers,
         painter.drawArrow(vectorOf(marker.points[0]), vectorOf(marker.points[1]), colour, 3.f);
       break;
     case visualization_msgs::Marker::TEXT_VIEW_FACING:
-      painter.drawLabel(pose.translation().cast<float>(), marker.text, colour, 0.5);
+      // Dark under the colour, readable on any background (as SceneFigure's labels).
+      painter.drawLabel(pose.translation().cast<float>(), marker.text, pcl_grasp::palette::kBlack,
+                        0.5, Eigen::Vector2i(-29, -5));
+      painter.drawLabel(pose.translation().cast<float>(), marker.text, colour, 0.5,
+                        Eigen::Vector2i(-30, -6));
       break;
     default:
       break;
