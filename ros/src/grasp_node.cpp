@@ -109,17 +109,15 @@ GraspNode::lookupTransform(const std::string& target, const std::string& source,
   }
 }
 
-std::optional<Eigen::Vector3f>
-GraspNode::cameraPosition(const sensor_msgs::PointCloud2& message)
+std::optional<Eigen::Isometry3d>
+GraspNode::cameraPose(const sensor_msgs::PointCloud2& message)
 {
   const std::string& camera = parameters_.camera_frame;
   if (camera == "none")
     return std::nullopt;
   if (camera.empty() || camera == message.header.frame_id)
-    return Eigen::Vector3f::Zero();
-  return lookupTransform(message.header.frame_id, camera, message.header.stamp)
-      .translation()
-      .cast<float>();
+    return Eigen::Isometry3d::Identity();
+  return lookupTransform(message.header.frame_id, camera, message.header.stamp);
 }
 
 void
@@ -152,7 +150,7 @@ pcl_grasp_msgs::ObjectGraspArray::Ptr
 GraspNode::runPipeline(const sensor_msgs::PointCloud2& message)
 {
   reader_.read(message, *cloud_);
-  const std::optional<Eigen::Vector3f> camera = cameraPosition(message);
+  const std::optional<Eigen::Isometry3d> camera = cameraPose(message);
   applyUp(message);
   // Looked up before the pipeline runs: a cloud whose results could not be placed is not worth
   // the work.
@@ -163,11 +161,15 @@ GraspNode::runPipeline(const sensor_msgs::PointCloud2& message)
 
   auto objects = boost::make_shared<pcl_grasp_msgs::ObjectGraspArray>();
   if (scene_pipeline_) {
-    cloud_->sensor_origin_.head<3>() = *camera;
+    // As PCL's drivers say where the camera is: the table's normals are computed in its frame.
+    setSensorPose(*cloud_, *camera);
     *objects = sceneMessage(scene_pipeline_->run(cloud_), message.header);
   }
   else {
-    *objects = objectMessage(object_pipeline_->run(cloud_, camera), *cloud_, message.header);
+    std::optional<Eigen::Vector3f> position;
+    if (camera)
+      position = camera->translation().cast<float>();
+    *objects = objectMessage(object_pipeline_->run(cloud_, position), *cloud_, message.header);
   }
   if (to_target)
     transformObjects(*objects, *to_target, target);

@@ -309,11 +309,12 @@ TEST(Scene, ResultsInTargetFrameAndCameraFromTf)
   ASSERT_TRUE(grasps);
   EXPECT_EQ(grasps->header.frame_id, "base_link");
 
-  // B: the cloud already in base_link; the camera's position (for the table, the objects' frames
-  // and the grasps' side) comes from tf, as the library is told it through sensor_origin_.
+  // B: the cloud already in base_link; the camera's pose (for the table's normals, the objects'
+  // frames and the grasps' side) comes from tf, as the library is told it through sensor_origin_
+  // and sensor_orientation_.
   auto moved = std::make_shared<XYZCloud>();
   pcl::transformPointCloud(*cloud, *moved, Eigen::Affine3f(camera_to_base.cast<float>().matrix()));
-  moved->sensor_origin_.head<3>() = poseTransformOf(transform.transform).translation().cast<float>();
+  pcl_grasp_ros::setSensorPose(*moved, poseTransformOf(transform.transform));
   const auto expected_moved = librarySceneResult(moved, Eigen::Vector3f::UnitZ());
   expectObjectsFound(expected_moved, 2);
   const ros::Time stamp = stampNumber(4);

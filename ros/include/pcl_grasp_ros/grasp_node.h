@@ -66,9 +66,10 @@ private:
   /** The transform from source to target at stamp, or a CloudMessageError of kind "frame". */
   Eigen::Isometry3d
   lookupTransform(const std::string& target, const std::string& source, const ros::Time& stamp);
-  /** The camera's position in the cloud's frame (nullopt: "none"). */
-  std::optional<Eigen::Vector3f>
-  cameraPosition(const sensor_msgs::PointCloud2& message);
+  /** The camera's pose in the cloud's frame (nullopt: "none"); its origin is the camera's
+   * position, its rotation the optical frame's axes. */
+  std::optional<Eigen::Isometry3d>
+  cameraPose(const sensor_msgs::PointCloud2& message);
   /** With ~up_frame: ~up in the cloud's frame, set on the pipeline if it changed. */
   void
   applyUp(const sensor_msgs::PointCloud2& message);

@@ -2,9 +2,11 @@
 
 #include <pcl_grasp/pipeline/pipeline_config.h>
 
+#include <pcl/point_cloud.h>
 #include <ros/node_handle.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <optional>
 #include <string>
@@ -72,6 +74,17 @@ struct GraspNodeParameters
  * set. Unit length. */
 Eigen::Vector3f
 upInCloudFrame(const Eigen::Isometry3d& cloud_from_up, const Eigen::Vector3f& up);
+
+/** The camera's pose in the cloud's frame as PCL keeps it: sensor_origin_ its position,
+ * sensor_orientation_ its rotation (the camera's axes in the cloud's frame). */
+template <typename PointT>
+void
+setSensorPose(pcl::PointCloud<PointT>& cloud, const Eigen::Isometry3d& camera_in_cloud)
+{
+  cloud.sensor_origin_.template head<3>() = camera_in_cloud.translation().cast<float>();
+  cloud.sensor_origin_[3] = 0.f;
+  cloud.sensor_orientation_ = Eigen::Quaternionf(camera_in_cloud.linear().cast<float>());
+}
 
 /** The object mode's up when ~up is not set: -Y, up in a level camera's optical frame. */
 inline Eigen::Vector3f
