@@ -20,13 +20,17 @@ add_executable(pcl_grasp_ros_node_client node_client.cpp)
 target_link_libraries(pcl_grasp_ros_node_client PRIVATE pcl_grasp_ros pcl_grasp_ros_deps::rosbag
                                                         GTest::gtest)
 target_include_directories(pcl_grasp_ros_node_client PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
+# PCL_GRASP_SOURCE_DIR: the real Kinect frames next to the source tree (DATASET_DIR overrides).
 target_compile_definitions(pcl_grasp_ros_node_client PRIVATE
-  PCL_GRASP_ROSBAG="${PCL_GRASP_ROSBAG}")
+  PCL_GRASP_ROSBAG="${PCL_GRASP_ROSBAG}" PCL_GRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(pcl_grasp_ros_node_client pcl_grasp_node pcl_grasp_nodelet)
 
 set(session ${PCL_GRASP_ROS_PYTHON} ${PROJECT_SOURCE_DIR}/ros/scripts/rosmaster_session.py
             --rosmaster ${PCL_GRASP_ROSMASTER} --package-path ${PROJECT_BINARY_DIR}/ros
-            --timeout 1500)
+            --timeout 240)
+# Each session takes 3-15 s in the Release build (about 36 s for the whole label with -j2); the
+# timeouts only stop a hung one well before CI's hour: the session ends its client after 240 s,
+# CTest the session after 300 s (the session's children die with it).
 set(node $<TARGET_FILE:pcl_grasp_node>)
 set(client $<TARGET_FILE:pcl_grasp_ros_node_client>)
 # In a sanitizer build the nodelet's library is instrumented but Debian's nodelet program is not:
@@ -56,10 +60,14 @@ function(ros_node_test name)
   add_test(NAME ros.${name}
            COMMAND ${session} ${params} ${background} --
                    ${client} --gtest_filter=${ARG_CASE} --node=/pcl_grasp_node)
-  set_tests_properties(ros.${name} PROPERTIES LABELS "ros;rosmaster" TIMEOUT 1800)
+  set_tests_properties(ros.${name} PROPERTIES LABELS "ros;rosmaster" TIMEOUT 300)
 endfunction()
 
 ros_node_test(node.Scene.OrganizedFrameMatchesLibrary CASE Scene.OrganizedFrameMatchesLibrary)
+# A real Kinect frame where the datasets are (skipped, and reported so by CTest, where not).
+ros_node_test(node.Scene.RealKinectFrameMatchesLibrary CASE Scene.RealKinectFrameMatchesLibrary)
+set_tests_properties(ros.node.Scene.RealKinectFrameMatchesLibrary PROPERTIES
+                     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 ros_node_test(node.Scene.ColouredUnorganizedFrameMatchesLibrary
               CASE Scene.ColouredUnorganizedFrameMatchesLibrary)
 ros_node_test(node.Scene.ResultsInTargetFrameAndCameraFromTf
@@ -90,4 +98,4 @@ add_test(NAME ros.node.BadParameterStopsTheNode
          COMMAND ${session} --param /pcl_grasp_node/mode="sideways" --expect-status 1
                  --expect-output "/pcl_grasp_node/mode: expected scene or object, got 'sideways'"
                  -- ${node})
-set_tests_properties(ros.node.BadParameterStopsTheNode PROPERTIES LABELS "ros;rosmaster" TIMEOUT 600)
+set_tests_properties(ros.node.BadParameterStopsTheNode PROPERTIES LABELS "ros;rosmaster" TIMEOUT 300)

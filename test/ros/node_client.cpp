@@ -11,6 +11,7 @@
 #include <pcl_grasp_ros/grasp_node_parameters.h>
 #include <pcl_grasp_ros/object_grasp_messages.h>
 
+#include <pcl_grasp/io/scene_loader.h>
 #include <pcl_grasp/pipeline/pipeline.h>
 #include <pcl_grasp/pipeline/scene_pipeline.h>
 
@@ -45,7 +46,9 @@ using XYZCloud = pcl::PointCloud<pcl::PointXYZ>;
 namespace fs = std::filesystem;
 
 std::string g_node = "/pcl_grasp_node";
-constexpr double kWaitS = 240.0;  // a sanitizer build on a loaded machine is slow; never hit when green
+// A wait's deadline: generous for a sanitizer build on a loaded machine (a result takes well under
+// a second in Release), never reached when green; the session stops the client at 240 s anyway.
+constexpr double kWaitS = 120.0;
 
 pcl_grasp_ros::GraspNodeParameters
 nodeParameters()
@@ -232,6 +235,49 @@ TEST(Scene, OrganizedFrameMatchesLibrary)
   for (const auto& marker : markers->markers)
     boxes += marker.ns == "boxes";
   EXPECT_EQ(boxes, objects->objects.size());
+}
+
+/** A real Kinect frame of $DATASET_DIR/scenes (default: ../shared/datasets next to the source
+ * tree, as bench_scene finds them); empty where the datasets are not (CI has none). */
+fs::path
+realFramePath(const std::string& name)
+{
+  const char* dataset = std::getenv("DATASET_DIR");
+  return fs::path(dataset && *dataset ? dataset : PCL_GRASP_SOURCE_DIR "/../shared/datasets") /
+         "scenes" / name;
+}
+
+TEST(Scene, RealKinectFrameMatchesLibrary)
+{
+  const fs::path path = realFramePath("learn_learn33.pcd");
+  std::error_code error;
+  if (!fs::is_regular_file(path, error))
+    GTEST_SKIP() << "no real frame at " << path.string()
+                 << " (set DATASET_DIR to the datasets folder)";
+  NodeConnection node(g_node);
+  ASSERT_TRUE(node.connect(kWaitS));
+  // As a Kinect's driver publishes it: organized 640 x 480, x y z rgb, NaN where nothing was
+  // measured, in the camera's optical frame (the file's VIEWPOINT is the identity).
+  const auto frame = pcl_grasp::io::loadScene(path.string());
+  ASSERT_EQ(frame->width, 640u);
+  ASSERT_EQ(frame->height, 480u);
+  pcl::PointCloud<pcl::PointXYZRGB> coloured;
+  pcl::copyPointCloud(*frame, coloured);
+  auto cloud = std::make_shared<XYZCloud>();
+  pcl::copyPointCloud(*frame, *cloud);
+  const auto expected = librarySceneResult(cloud);
+  expectObjectsFound(expected, 2);
+
+  sensor_msgs::PointCloud2 message;
+  pcl::toROSMsg(coloured, message);
+  message.header.frame_id = "camera_rgb_optical_frame";
+  message.header.stamp = stampNumber(5);
+  node.publish(message);
+  const auto objects = node.waitObjects(message.header.stamp, kWaitS);
+  ASSERT_TRUE(objects) << "no objects for the frame";
+  EXPECT_EQ(objects->header.frame_id, "camera_rgb_optical_frame");
+  EXPECT_EQ(objects->header.stamp, message.header.stamp);
+  expectSceneMatches(*objects, expected);
 }
 
 TEST(Scene, ColouredUnorganizedFrameMatchesLibrary)
@@ -461,7 +507,7 @@ TEST(Errors, BadMessagesAreReportedAndDropped)
 
 TEST(Load, OnlyTheLatestCloudWaits)
 {
-  // Node parameters: target_frame base_link, tf_timeout 120 s. The first cloud's frame has no
+  // Node parameters: target_frame base_link, tf_timeout 600 s. The first cloud's frame has no
   // transform yet: the node waits in that cloud's callback until this test sends it, while 7 more
   // clouds arrive. With ~queue_size 1 only the last of them is still there afterwards.
   NodeConnection node(g_node);
