@@ -54,7 +54,7 @@ find_library(PCL_GRASP_ROSBAG_STORAGE_LIBRARY rosbag_storage)
 find_path(PCL_GRASP_PCL_CONVERSIONS_INCLUDE_DIR pcl_conversions/pcl_conversions.h)
 if(NOT (PCL_GRASP_ROSBAG_INCLUDE_DIR AND PCL_GRASP_ROSBAG_STORAGE_LIBRARY AND
         PCL_GRASP_PCL_CONVERSIONS_INCLUDE_DIR))
-  list(APPEND _ros_missing "rosbag/pcl_conversions (librosbag-dev libpcl-conversions-dev)")
+  list(APPEND _ros_missing "rosbag/pcl_conversions (librosbag-storage-dev libpcl-conversions-dev)")
 endif()
 
 # Debian's own python3: on a machine with another python3 first on PATH (pyenv) that one cannot

@@ -68,6 +68,10 @@ ros_node_test(node.Scene.OrganizedFrameMatchesLibrary CASE Scene.OrganizedFrameM
 ros_node_test(node.Scene.RealKinectFrameMatchesLibrary CASE Scene.RealKinectFrameMatchesLibrary)
 set_tests_properties(ros.node.Scene.RealKinectFrameMatchesLibrary PROPERTIES
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+# ~config and ~model: a configuration of the test's own, the shipped bundle given as ~model.
+ros_node_test(node.Scene.ConfigAndModelParametersAreUsed CASE Scene.ConfigAndModelParametersAreUsed
+              PARAMS config=${CMAKE_CURRENT_SOURCE_DIR}/coarse_scene.yaml
+                     model=${PROJECT_SOURCE_DIR}/models/default)
 ros_node_test(node.Scene.ColouredUnorganizedFrameMatchesLibrary
               CASE Scene.ColouredUnorganizedFrameMatchesLibrary)
 ros_node_test(node.Scene.ResultsInTargetFrameAndCameraFromTf

@@ -280,6 +280,36 @@ TEST(Scene, RealKinectFrameMatchesLibrary)
   expectSceneMatches(*objects, expected);
 }
 
+TEST(Scene, ConfigAndModelParametersAreUsed)
+{
+  // Node parameters: config test/ros/coarse_scene.yaml (a 6 mm voxel grid for the objects, no
+  // bundle next to it), model models/default.
+  NodeConnection node(g_node);
+  ASSERT_TRUE(node.connect(kWaitS));
+  const auto parameters = nodeParameters();
+  ASSERT_EQ(fs::path(parameters.config_path).filename(), "coarse_scene.yaml");
+  ASSERT_EQ(fs::path(parameters.model_folder).filename(), "default");
+  const auto scene = pcl_grasp_ros_test::tabletopScene();
+  const XYZCloud::Ptr cloud = pcl_grasp_ros_test::xyzOf(*scene.cloud);
+  const auto expected = librarySceneResult(cloud);
+  expectObjectsFound(expected, 2);
+  // The configuration makes a difference: the shipped one keeps more points of each object.
+  const auto shipped =
+      pcl_grasp::ScenePipeline<pcl::PointXYZ>(pcl_grasp::loadPipelineConfig(
+                                                  pcl_grasp::defaultConfigPath()))
+          .run(cloud);
+  ASSERT_EQ(shipped.objects.size(), expected.objects.size());
+  for (std::size_t i = 0; i < expected.objects.size(); ++i)
+    EXPECT_GT(shipped.objects[i].result.filtered_points, expected.objects[i].result.filtered_points)
+        << "object " << i;
+
+  const ros::Time stamp = stampNumber(6);
+  node.publish(messageOf(*cloud, "camera_optical", stamp));
+  const auto objects = node.waitObjects(stamp, kWaitS);
+  ASSERT_TRUE(objects);
+  expectSceneMatches(*objects, expected);
+}
+
 TEST(Scene, ColouredUnorganizedFrameMatchesLibrary)
 {
   NodeConnection node(g_node);

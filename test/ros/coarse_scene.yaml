@@ -1,0 +1,98 @@
+# The ROS test ros.node.Scene.ConfigAndModelParametersAreUsed (test/ros/CMakeLists.txt): the
+# shipped pipeline.yaml with a coarser voxel grid for a frame's objects (6 mm instead of 3), so
+# that a node that ignored ~config would give other filtered_points; and no bundle next to this
+# file (model: .), so that a node that ignored ~model (models/default) would not start.
+
+# Run in order before the alignment. Defaults chosen for a depth camera (RealSense/Kinect class)
+# looking at a household object from 0.5-1.5 m:
+filters:
+  # Even out the density (the near side of a view is much denser than the far side) and bound
+  # the cost: 3 mm is below the ~5 mm features the signature needs (a handle's tube, a rim).
+  - type: voxel_grid
+    leaf_size_m: 0.003
+    min_points_per_voxel: 1
+  # Drop flying pixels at depth edges: a point whose mean distance to its 20 nearest neighbours
+  # is more than 2 standard deviations above the cloud's mean is removed.
+  - type: outlier_removal
+    mean_k: 20
+    stddev_multiplier: 2.0
+
+# What the bundle was trained with (alignForSignature): stood upright on +Z, centred, with the
+# principal horizontal axis along +X.
+alignment:
+  up: [0, 0, 1]
+  normalize_yaw: true
+  centre: bounding_box
+
+# The signature the bundle was trained on (a different one is a ModelError on load).
+signature: ours
+
+# The bundle folder, relative to this file.
+model: .
+
+# Uncomment to override the bundle's rejection margin (below it the object is "unknown").
+# rejection_margin: -0.5
+
+# Uncomment to change the most points a cloud may have (larger ones are refused; default 10 million).
+# max_input_points: 10000000
+
+# Grasp strategies per class, tried in order (the first feasible wins), and the gripper (m).
+grasp:
+  strategies:
+    bottle: [bottle_side]
+    plate: [plate_rim, bottle_side]
+    mug: [mug_handle, hough_handle, bottle_side]
+    unknown: [bottle_side]
+  gripper:
+    max_opening: 0.085
+    finger_depth: 0.04
+    finger_width: 0.02
+    palm_width: 0.12
+    palm_depth: 0.06
+
+# Whole frames (ScenePipeline, pcl_grasp_classify --scene; docs/scenes.md has every key): how the
+# table and the objects on it are found in a depth camera's frame, how their grasps are checked
+# against the scene, and the object pipeline each object goes through.
+scene:
+  table:
+    # The table's expected up in the frame: a Kinect or RealSense driver's camera frame has +Y
+    # down. Planes more than max_tilt_deg from it (walls) are not tables. ~: any plane facing the
+    # camera.
+    up: [0, -1, 0]
+    max_tilt_deg: 45
+  objects:
+    # Points between these heights above the table's hull are objects' (m); points closer than
+    # cluster_tolerance_m are one object (an open bowl's inside and outside join across its rim;
+    # objects standing closer are reported as one).
+    min_height_m: 0.01
+    max_height_m: 0.5
+    cluster_tolerance_m: 0.035
+    min_cluster_points: 500
+    max_objects: 16
+  collision:
+    # Grasps whose fingers or palm, swept from the pre-grasp pose, reach below the table or hold
+    # min_points of another object's (or the clutter's) points are rejected.
+    enabled: true
+    tolerance_m: 0.003
+    min_points: 3
+  # For a frame's objects these keys replace the file's own. No outlier removal: on the 38 real
+  # Kinect segments it changes no class and costs 28 of the 34 ms per object (the clustering
+  # already leaves out what stands apart); no Hough fallback for a mug whose handle is not
+  # visible (46 ms a call).
+  pipeline:
+    filters:
+      - type: voxel_grid
+        leaf_size_m: 0.006
+        min_points_per_voxel: 1
+    grasp:
+      strategies:
+        bottle: [bottle_side]
+        plate: [plate_rim, bottle_side]
+        mug: [mug_handle, bottle_side]
+        unknown: [bottle_side]
+      gripper:
+        max_opening: 0.085
+        finger_depth: 0.04
+        finger_width: 0.02
+        palm_width: 0.12
+        palm_depth: 0.06
