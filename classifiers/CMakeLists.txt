@@ -24,4 +24,9 @@ pcl_grasp_add_module(classifiers
     src/text_format.cpp
   DEPENDS pcl_grasp_features pcl_grasp_io pcl_grasp_synthetic pcl_grasp_filters pcl_grasp_core)
 target_include_directories(pcl_grasp_classifiers SYSTEM PRIVATE ${LIBSVM_INCLUDE_DIR})
-target_link_libraries(pcl_grasp_classifiers PRIVATE ${LIBSVM_LIBRARY})
+# PUBLIC, though only this library calls libsvm: PCL's libpcl_ml exports a copy of libsvm with the
+# same function names and another svm_model layout (no sv_indices). A program that loads
+# libpcl_ml before libsvm.so (a clang build, which links every PCL library it is given, now that
+# PCL's segmentation component brings ml) gets PCL's svm_load_model and svm_train; libsvm on every
+# consumer's link line, right after this library and before PCL's, keeps libsvm's in front.
+target_link_libraries(pcl_grasp_classifiers PUBLIC ${LIBSVM_LIBRARY})
