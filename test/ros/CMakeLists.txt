@@ -33,8 +33,10 @@ set(session ${PCL_GRASP_ROS_PYTHON} ${PROJECT_SOURCE_DIR}/ros/scripts/rosmaster_
 # CTest the session after 300 s (the session's children die with it).
 set(node $<TARGET_FILE:pcl_grasp_node>)
 set(client $<TARGET_FILE:pcl_grasp_ros_node_client>)
-# In a sanitizer build the nodelet's library is instrumented but Debian's nodelet program is not:
-# the sanitizers' runtime has to be loaded first.
+# These run under ./scripts/test --sanitize too (27 tests, about a minute with -j2): the node, the
+# client and the nodelet library are ours and instrumented; Debian's ROS libraries are not, which
+# AddressSanitizer allows. The nodelet's library is instrumented but Debian's nodelet program is
+# not: the sanitizers' runtime has to be loaded first (leak checks off in that program only).
 set(nodelet_prefix "")
 if(PCL_GRASP_SANITIZE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
