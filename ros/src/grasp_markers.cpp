@@ -51,16 +51,6 @@ boxMarker(const pcl_grasp_msgs::ObjectGraspArray& objects, const char* ns, int i
   return out;
 }
 
-geometry_msgs::Point
-pointMessage(const Eigen::Vector3f& p)
-{
-  geometry_msgs::Point out;
-  out.x = p.x();
-  out.y = p.y();
-  out.z = p.z();
-  return out;
-}
-
 /** The grasp as the library holds it, back from its pose and width. */
 pcl_grasp::Grasp
 graspOf(const pcl_grasp_msgs::ObjectGrasp& object)
@@ -115,7 +105,7 @@ graspMarkers(const pcl_grasp_msgs::ObjectGraspArray& objects, const pcl_grasp::G
     // Above the box's highest corner along the box's third axis (the table's normal).
     const Eigen::Vector3f top = box.centre + box.rotation.col(2) * (box.half_extents.z() +
                                                                      style.label_height_m);
-    label.pose.position = pointMessage(top);
+    label.pose.position = pointMessage(top.cast<double>());
     label.scale.z = style.label_height_m;
     label.color = colourMessage(colour, 1.f);
     label.text = objectLabel(object);
@@ -134,7 +124,8 @@ graspMarkers(const pcl_grasp_msgs::ObjectGraspArray& objects, const pcl_grasp::G
 
     visualization_msgs::Marker arrow =
         marker(objects, "approach", object.id, visualization_msgs::Marker::ARROW);
-    arrow.points = {pointMessage(shape.arrow_start), pointMessage(shape.arrow_end)};
+    arrow.points = {pointMessage(shape.arrow_start.cast<double>()),
+                    pointMessage(shape.arrow_end.cast<double>())};
     arrow.scale.x = style.arrow_shaft_m;
     arrow.scale.y = 2.f * style.arrow_shaft_m;
     arrow.scale.z = 3.f * style.arrow_shaft_m;

@@ -7,16 +7,6 @@ namespace pcl_grasp_ros
 {
 namespace
 {
-geometry_msgs::Point
-pointMessage(const Eigen::Vector3d& p)
-{
-  geometry_msgs::Point out;
-  out.x = p.x();
-  out.y = p.y();
-  out.z = p.z();
-  return out;
-}
-
 Eigen::Vector3d
 pointVector(const geometry_msgs::Point& p)
 {
@@ -79,6 +69,16 @@ setBox(pcl_grasp_msgs::ObjectGrasp& object, const pcl_grasp::OrientedBox& box)
   object.box_size = sizeMessage(box.half_extents);
 }
 }  // namespace
+
+geometry_msgs::Point
+pointMessage(const Eigen::Vector3d& p)
+{
+  geometry_msgs::Point out;
+  out.x = p.x();
+  out.y = p.y();
+  out.z = p.z();
+  return out;
+}
 
 geometry_msgs::Pose
 poseMessage(const Eigen::Vector3f& position, const Eigen::Matrix3f& rotation)

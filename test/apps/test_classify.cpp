@@ -1,4 +1,5 @@
 #include "../pipeline/pipeline_test_helpers.h"
+#include "json_lines.h"
 #include "test_support.h"
 
 #include <pcl_grasp/filters/virtual_scanner.h>
@@ -16,6 +17,8 @@
 #include <string>
 #include <vector>
 
+using pcl_grasp_test::nonEmptyLines;
+using pcl_grasp_test::parseJson;
 using pcl_grasp_test::TempDir;
 using pcl_grasp_test::writeFile;
 
@@ -43,26 +46,6 @@ struct Fixture
   }
 };
 
-std::vector<std::string>
-lines(const std::string& text)
-{
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty())
-      out.push_back(line);
-  return out;
-}
-
-boost::property_tree::ptree
-parseJson(const std::string& line)
-{
-  boost::property_tree::ptree tree;
-  std::istringstream in(line);
-  boost::property_tree::read_json(in, tree);
-  return tree;
-}
 }  // namespace
 
 TEST(ClassifyApp, PrintsOneJsonObjectPerFile)
@@ -71,7 +54,7 @@ TEST(ClassifyApp, PrintsOneJsonObjectPerFile)
   const auto r = f.classify("--config " + f.dir.file("pipeline.yaml") + " " +
                             f.dir.file("objects/bottle.ply") + " " + f.dir.file("objects/mug.ply"));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  const auto out = lines(r.out);
+  const auto out = nonEmptyLines(r.out);
   ASSERT_EQ(out.size(), 2u) << r.out;
   const char* expected[] = {"bottle", "mug"};
   for (std::size_t i = 0; i < 2; ++i) {
@@ -101,7 +84,7 @@ TEST(ClassifyApp, BadFileGivesAnErrorObjectAndTheOthersArePrinted)
   const auto r = f.classify("--config " + f.dir.file("pipeline.yaml") + " " +
                             f.dir.file("broken.ply") + " " + f.dir.file("objects/mug.ply"));
   EXPECT_EQ(r.status, 1);
-  const auto out = lines(r.out);
+  const auto out = nonEmptyLines(r.out);
   ASSERT_EQ(out.size(), 2u) << r.out;
   const auto bad = parseJson(out[0]);
   EXPECT_EQ(bad.get<std::string>("file"), f.dir.file("broken.ply"));
@@ -119,7 +102,7 @@ TEST(ClassifyApp, FolderInputAndModelOverride)
   const auto r = f.classify("--config " + f.dir.file("nomodel.yaml") + " --model " +
                             f.dir.file("model") + " " + f.dir.file("objects"));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  const auto out = lines(r.out);
+  const auto out = nonEmptyLines(r.out);
   ASSERT_EQ(out.size(), 2u) << r.out;
   EXPECT_EQ(parseJson(out[0]).get<std::string>("class"), "bottle");
   EXPECT_EQ(parseJson(out[1]).get<std::string>("class"), "mug");
@@ -131,7 +114,7 @@ TEST(ClassifyApp, GlobInput)
   const auto r = f.classify("--config " + f.dir.file("pipeline.yaml") + " '" +
                             f.dir.file("objects/m*.ply") + "'");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  const auto out = lines(r.out);
+  const auto out = nonEmptyLines(r.out);
   ASSERT_EQ(out.size(), 1u) << r.out;
   EXPECT_EQ(parseJson(out[0]).get<std::string>("class"), "mug");
 }
@@ -142,7 +125,7 @@ TEST(ClassifyApp, TableFormat)
   const auto r = f.classify("--format table --config " + f.dir.file("pipeline.yaml") + " " +
                             f.dir.file("objects/mug.ply"));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  const auto out = lines(r.out);
+  const auto out = nonEmptyLines(r.out);
   ASSERT_GE(out.size(), 2u) << r.out;
   EXPECT_EQ(out[0].rfind("file", 0), 0u) << out[0];
   EXPECT_NE(out[0].find("class"), std::string::npos);
@@ -184,7 +167,7 @@ TEST(ClassifyApp, ManifestGivesUnitsAndUpPerFile)
   const auto r = f.classify("--config " + f.dir.file("pipeline.yaml") + " --manifest " +
                             f.dir.file("manifest.tsv"));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  const auto out = lines(r.out);
+  const auto out = nonEmptyLines(r.out);
   ASSERT_EQ(out.size(), 1u) << r.out;
   const auto json = parseJson(out[0]);
   EXPECT_EQ(json.get<std::string>("file"), "mug_mm.ply");
@@ -237,7 +220,7 @@ TEST(ClassifyApp, TheCameraInAPcdsViewpointReachesTheGraspAndTheJsonLine)
     const std::string view = writeBottleView(f.dir, "view.pcd", x, y);
     const auto r = f.classify("--config " + f.dir.file("pipeline.yaml") + " " + view);
     ASSERT_EQ(r.status, 0) << r.err;
-    const auto json = parseJson(lines(r.out).at(0));
+    const auto json = parseJson(nonEmptyLines(r.out).at(0));
     EXPECT_EQ(json.get<std::string>("sensor_origin_source"), "file");
     const auto origin = numbers(json.get_child("sensor_origin"));
     ASSERT_EQ(origin.size(), 3u);
@@ -258,24 +241,24 @@ TEST(ClassifyApp, SensorOriginOptionsOverrideOrDropTheFilesCamera)
   const std::string config = "--config " + f.dir.file("pipeline.yaml") + " ";
   const auto given = f.classify(config + "--sensor-origin 0.7,0,0.45 " + view);
   ASSERT_EQ(given.status, 0) << given.err;
-  const auto given_json = parseJson(lines(given.out).at(0));
+  const auto given_json = parseJson(nonEmptyLines(given.out).at(0));
   EXPECT_EQ(given_json.get<std::string>("sensor_origin_source"), "option");
   EXPECT_NEAR(numbers(given_json.get_child("sensor_origin"))[0], 0.7, 1e-6);
   EXPECT_LT(numbers(given_json.get_child("grasp.approach"))[0], -0.9);  // from +X now
   const auto none = f.classify(config + "--no-sensor-origin " + view);
   ASSERT_EQ(none.status, 0) << none.err;
-  const auto none_json = parseJson(lines(none.out).at(0));
+  const auto none_json = parseJson(nonEmptyLines(none.out).at(0));
   EXPECT_EQ(none_json.get<std::string>("sensor_origin_source"), "none");
   EXPECT_EQ(none_json.get<std::string>("sensor_origin"), "null");
   // A vector --up is normalised and reported.
   const auto up = f.classify(config + "--up 0,0,2 " + view);
   ASSERT_EQ(up.status, 0) << up.err;
-  EXPECT_EQ(numbers(parseJson(lines(up.out).at(0)).get_child("up")),
+  EXPECT_EQ(numbers(parseJson(nonEmptyLines(up.out).at(0)).get_child("up")),
             (std::vector<double>{0, 0, 1}));
   for (const std::string bad : {"--sensor-origin 1,2", "--sensor-origin 1,nan,2",
                                 "--sensor-origin 1,2,3 --no-sensor-origin", "--up 0,0,0"}) {
     const auto r = f.classify(config + bad + " " + view);
     EXPECT_EQ(r.status, 1) << bad;
-    EXPECT_EQ(lines(r.err).size(), 1u) << bad << ": " << r.err;
+    EXPECT_EQ(nonEmptyLines(r.err).size(), 1u) << bad << ": " << r.err;
   }
 }

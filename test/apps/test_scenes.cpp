@@ -1,6 +1,7 @@
 // The scene paths of the apps: pcl_grasp_classify --scene, pcl_grasp_viewer --scene and
 // pcl_grasp_eval_scenes, on a synthetic labelled frame written as a PCD.
 #include "../pipeline/scene_test_helpers.h"
+#include "json_lines.h"
 #include "test_support.h"
 
 #include <pcl_grasp/io/scene_loader.h>
@@ -23,6 +24,8 @@ namespace
 {
 namespace pt = boost::property_tree;
 using pcl_grasp_test::AppRun;
+using pcl_grasp_test::nonEmptyLines;
+using pcl_grasp_test::parseJson;
 using pcl_grasp_test::TempDir;
 using pcl_grasp_test::writeFile;
 
@@ -62,34 +65,13 @@ struct Fixture
   }
 };
 
-std::vector<std::string>
-lines(const std::string& text)
-{
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty())
-      out.push_back(line);
-  return out;
-}
-
-pt::ptree
-parseJson(const std::string& line)
-{
-  pt::ptree tree;
-  std::istringstream in(line);
-  pt::read_json(in, tree);
-  return tree;
-}
-
 TEST(ClassifySceneApp, OneJsonLinePerFrameAsTheLibraryGivesIt)
 {
   Fixture fixture;
   const AppRun run = fixture.run("pcl_grasp_classify", "--scene --indices " +
                                                            fixture.dir.file("frame.pcd"));
   ASSERT_EQ(run.status, 0) << run.err;
-  const auto out = lines(run.out);
+  const auto out = nonEmptyLines(run.out);
   ASSERT_EQ(out.size(), 1u) << run.out;
   const pt::ptree tree = parseJson(out[0]);
   // The library on the same file, with the same configuration.
@@ -133,18 +115,18 @@ TEST(ClassifySceneApp, TableFormatBadFilesAndBadOptions)
   run = fixture.run("pcl_grasp_classify", "--scene " + fixture.dir.file("broken.pcd") + " " +
                                               fixture.dir.file("frame.pcd"));
   EXPECT_EQ(run.status, 1);
-  const auto out = lines(run.out);
+  const auto out = nonEmptyLines(run.out);
   ASSERT_EQ(out.size(), 2u);
   EXPECT_TRUE(parseJson(out[0]).count("error"));
   EXPECT_EQ(parseJson(out[1]).get_child("objects").size(), 3u);
-  EXPECT_EQ(lines(run.err).size(), 2u) << run.err;  // one error line, the totals
+  EXPECT_EQ(nonEmptyLines(run.err).size(), 2u) << run.err;  // one error line, the totals
 
   for (const std::string bad : {"--indices " + fixture.dir.file("frame.pcd"),
                                 "--scene --units mm " + fixture.dir.file("frame.pcd"),
                                 "--scene --no-sensor-origin " + fixture.dir.file("frame.pcd")}) {
     run = fixture.run("pcl_grasp_classify", bad);
     EXPECT_EQ(run.status, 1) << bad;
-    EXPECT_EQ(lines(run.err).size(), 1u) << run.err;
+    EXPECT_EQ(nonEmptyLines(run.err).size(), 1u) << run.err;
   }
 }
 
@@ -191,7 +173,7 @@ TEST(EvalScenesApp, InProcessAndFromClassifyJsonAgree)
   // The same tables but for the times.
   const auto withoutTimes = [](const std::string& markdown) {
     std::string out;
-    for (const auto& line : lines(markdown))
+    for (const auto& line : nonEmptyLines(markdown))
       if (line.find("frame time") == std::string::npos && line.find("| frame.pcd | 0.") != 0)
         out += line.substr(0, line.rfind('|', line.size() - 2)) + "\n";
     return out;

@@ -1,3 +1,4 @@
+#include "json_lines.h"
 #include "test_support.h"
 
 #include <pcl_grasp/io/ply_writer.h>
@@ -14,6 +15,7 @@
 #include <vector>
 
 using pcl_grasp_test::appPath;
+using pcl_grasp_test::nonEmptyLines;
 using pcl_grasp_test::readFile;
 using pcl_grasp_test::runCommand;
 using pcl_grasp_test::TempDir;
@@ -109,19 +111,6 @@ quoted(const std::string& text)
   return "'" + text + "'";
 }
 
-/** The lines of text that are not empty. */
-std::vector<std::string>
-lines(const std::string& text)
-{
-  std::vector<std::string> result;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty())
-      result.push_back(line);
-  return result;
-}
-
 }  // namespace
 
 TEST_F(TinyDataset, TrainWritesABundleAndPrintsTheCvAccuracy)
@@ -206,7 +195,7 @@ TEST_F(TinyDataset, EvalMissingManifestIsOneErrorLineNamingIt)
   const int status =
       run("pcl_grasp_eval", "--manifest " + quoted(missing) + " --signatures ours -q", output);
   EXPECT_EQ(status, 1) << output;
-  const auto text = lines(output);
+  const auto text = nonEmptyLines(output);
   ASSERT_EQ(text.size(), 1u) << output;
   EXPECT_EQ(text[0].rfind("pcl_grasp_eval: error: ", 0), 0u) << output;
   EXPECT_NE(text[0].find(missing), std::string::npos) << output;

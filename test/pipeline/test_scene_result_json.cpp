@@ -1,3 +1,5 @@
+#include "json_lines.h"
+
 #include <pcl_grasp/pipeline/scene_result_json.h>
 
 #include <boost/property_tree/json_parser.hpp>
@@ -10,15 +12,7 @@
 namespace
 {
 namespace pt = boost::property_tree;
-
-pt::ptree
-parse(const std::string& text)
-{
-  pt::ptree tree;
-  std::istringstream in(text);
-  pt::read_json(in, tree);
-  return tree;
-}
+using pcl_grasp_test::parseJson;
 
 pcl_grasp::SceneResult
 oneObject()
@@ -61,7 +55,7 @@ TEST(SceneResultJson, OneLineWithTheTableTheObjectsAndTheTimes)
 {
   const std::string text = pcl_grasp::sceneResultJson(oneObject(), {"frame.pcd", false});
   EXPECT_EQ(text.find('\n'), std::string::npos);
-  const pt::ptree tree = parse(text);
+  const pt::ptree tree = parseJson(text);
   EXPECT_EQ(tree.get<std::string>("file"), "frame.pcd");
   std::vector<float> c;
   for (const auto& item : tree.get_child("table.coefficients"))
@@ -95,7 +89,7 @@ TEST(SceneResultJson, OneLineWithTheTableTheObjectsAndTheTimes)
 TEST(SceneResultJson, IndicesOnRequestAndNullTableWithoutOne)
 {
   pcl_grasp::SceneResult result = oneObject();
-  const pt::ptree with = parse(pcl_grasp::sceneResultJson(result, {"", true}));
+  const pt::ptree with = parseJson(pcl_grasp::sceneResultJson(result, {"", true}));
   std::vector<int> indices;
   for (const auto& item : with.get_child("objects").begin()->second.get_child("indices"))
     indices.push_back(item.second.get_value<int>());

@@ -17,6 +17,10 @@
 
 namespace pcl_grasp_ros
 {
+/** A point message of p. */
+geometry_msgs::Point
+pointMessage(const Eigen::Vector3d& p);
+
 /** The pose whose position is position and whose orientation's axes are rotation's columns (a
  * proper rotation; it is re-orthonormalised through the quaternion). */
 geometry_msgs::Pose
