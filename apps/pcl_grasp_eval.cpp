@@ -3,12 +3,14 @@
 #include "app_main.h"
 #include "json.h"
 #include "progress_bar.h"
+#include "rejection_option.h"
 #include "sensor_origin_options.h"
 #include "view_options.h"
 
 #include <pcl_grasp/classifiers/dataset_split.h>
 #include <pcl_grasp/classifiers/dataset_views.h>
 #include <pcl_grasp/classifiers/evaluation_protocol.h>
+#include <pcl_grasp/classifiers/handle_visibility.h>
 #include <pcl_grasp/classifiers/one_vs_rest_svm.h>
 #include <pcl_grasp/classifiers/real_segments.h>
 #include <pcl_grasp/classifiers/synthetic_training_set.h>
@@ -20,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -62,6 +65,19 @@ struct Row
   ExperimentResult result;
 };
 
+/** The object indices of table's rows whose label is one of classes, each once. */
+std::vector<std::size_t>
+objectsOfClasses(const FeatureTable& table, const std::vector<std::string>& classes)
+{
+  std::vector<std::size_t> objects;
+  for (std::size_t i = 0; i < table.rows.size(); ++i)
+    if (std::find(classes.begin(), classes.end(), table.labels[i]) != classes.end())
+      objects.push_back(table.object[i]);
+  std::sort(objects.begin(), objects.end());
+  objects.erase(std::unique(objects.begin(), objects.end()), objects.end());
+  return objects;
+}
+
 std::string
 describeParameters(const std::vector<SvmParameters>& chosen)
 {
@@ -75,11 +91,24 @@ describeParameters(const std::vector<SvmParameters>& chosen)
       key << " degree=" << p.degree;
     ++counts[key.str()];
   }
+  std::vector<double> margins;
+  for (const auto& p : chosen)
+    if (std::isfinite(p.rejection_margin))
+      margins.push_back(p.rejection_margin);
   const auto best = std::max_element(counts.begin(), counts.end(),
                                      [](auto& a, auto& b) { return a.second < b.second; });
-  return best->first + (counts.size() > 1 ? " (" + std::to_string(best->second) + "/" +
-                                                std::to_string(chosen.size()) + ")"
-                                          : "");
+  std::string text = best->first + (counts.size() > 1 ? " (" + std::to_string(best->second) +
+                                                            "/" + std::to_string(chosen.size()) + ")"
+                                                      : "");
+  if (!margins.empty()) {
+    const auto [low, high] = std::minmax_element(margins.begin(), margins.end());
+    std::ostringstream range;
+    range << std::setprecision(2) << " margin " << *low;
+    if (*high != *low)
+      range << ".." << *high;
+    text += range.str();
+  }
+  return text;
 }
 
 std::string
@@ -133,6 +162,40 @@ misclassified(const EvaluationResult& result, const std::vector<ManifestEntry>& 
   return lines;
 }
 
+/** Known views answered with their class, other views rejected, and what the views tested apart
+ * (hidden-handle mugs) were called. */
+struct OpenSetCounts
+{
+  std::size_t known = 0, known_right = 0, other = 0, other_rejected = 0;
+  std::map<std::string, std::size_t> apart;  ///< predicted label -> views
+  std::size_t apartViews() const
+  {
+    std::size_t n = 0;
+    for (const auto& [label, count] : apart)
+      n += count;
+    return n;
+  }
+};
+
+OpenSetCounts
+openSetCounts(const EvaluationResult& result)
+{
+  OpenSetCounts counts;
+  for (const auto& o : result.outcomes) {
+    if (std::find(kClasses.begin(), kClasses.end(), o.truth) != kClasses.end()) {
+      ++counts.known;
+      counts.known_right += o.predicted == o.truth;
+    }
+    else {
+      ++counts.other;
+      counts.other_rejected += o.predicted == kUnknownLabel;
+    }
+  }
+  for (const auto& o : result.apart_outcomes)
+    ++counts.apart[o.predicted];
+  return counts;
+}
+
 std::string
 resultJson(const Row& row, const std::vector<ManifestEntry>& entries)
 {
@@ -147,7 +210,17 @@ resultJson(const Row& row, const std::vector<ManifestEntry>& entries)
       << ",\"accuracy\":" << jsonNumber(r.pooled.accuracy)
       << ",\"accuracy_mean\":" << jsonNumber(mean) << ",\"accuracy_sd\":" << jsonNumber(deviation)
       << ",\"object_accuracy\":" << jsonNumber(r.pooled.object_accuracy)
-      << ",\"test_rows\":" << r.pooled.outcomes.size() << ",\"per_class\":{";
+      << ",\"test_rows\":" << r.pooled.outcomes.size();
+  const OpenSetCounts open_set = openSetCounts(r.pooled);
+  out << ",\"known_views\":" << open_set.known << ",\"known_right\":" << open_set.known_right
+      << ",\"other_views\":" << open_set.other << ",\"other_rejected\":" << open_set.other_rejected
+      << ",\"hidden_handle_views\":{";
+  bool first_apart = true;
+  for (const auto& [label, n] : open_set.apart) {
+    out << (first_apart ? "" : ",") << jsonString(label) << ":" << n;
+    first_apart = false;
+  }
+  out << "},\"per_class\":{";
   for (std::size_t c = 0; c < r.pooled.classes.size(); ++c) {
     const auto& m = r.pooled.per_class[c];
     out << (c ? "," : "") << jsonString(r.pooled.classes[c])
@@ -199,8 +272,8 @@ main(int argc, char** argv)
     ViewProtocolParameters view_parameters;
     ViewPreprocessing preprocessing;
     bool with_other = false, no_grid = false, quiet = false;
-    double rejection_margin = 0.0;
-    std::size_t max_per_class = 0, synthetic_per_kind = 0;
+    std::string rejection_text = "auto";
+    std::size_t max_per_class = 0, synthetic_per_kind = 0, synthetic_other_per_kind = 0;
     po::options_description options(
         "Usage: pcl_grasp_eval [--manifest PATH] [options]\n"
         "Cross-validates the one-vs-rest SVM classifier on the objects of a dataset manifest and "
@@ -229,11 +302,15 @@ main(int argc, char** argv)
         "other", po::bool_switch(&with_other),
         "also evaluate with the 'other' objects added (negatives in training; correct when "
         "rejected as unknown)")(
-        "rejection-margin", po::value(&rejection_margin)->default_value(rejection_margin),
-        "rejection threshold used with --other")(
+        "rejection-margin", po::value(&rejection_text)->default_value(rejection_text),
+        "with --other: below this largest margin a view is 'unknown'; auto: chosen on each "
+        "training side by its inner 3-fold CV (the balanced accuracy of known and other views)")(
         "synthetic", po::value(&synthetic_per_kind)->default_value(0),
         "add this many generated objects of each household kind to every training side (never "
         "tested)")(
+        "synthetic-other", po::value(&synthetic_other_per_kind)->default_value(0),
+        "with --other: add this many generated balls, ellipsoids, boxes and bars ('other') to "
+        "every training side (never tested)")(
         "max-per-class", po::value(&max_per_class)->default_value(0),
         "use at most this many objects per label (0: all), for quick runs")(
         "real-segments", po::value(&real_segments_path),
@@ -255,6 +332,8 @@ main(int argc, char** argv)
     po::notify(vm);
     const pcl_grasp::SensorOriginPolicy sensor_policy = sensor_origin_options.policy();
     base.grid = !no_grid;
+    const pcl_grasp_apps::RejectionOption rejection =
+        pcl_grasp_apps::parseRejectionOption(rejection_text);
 
     const auto signature_names = splitList(signatures_text);
     std::vector<SvmParameters::Kernel> kernels;
@@ -302,6 +381,22 @@ main(int argc, char** argv)
           [&](std::size_t d, std::size_t t) { bar.update("partial views", d, t); });
     for (const auto& failure : full_views.failures)
       std::cerr << "pcl_grasp_eval: warning: " << failure << '\n';
+    // Partial views of mugs that do not show the handle are tested apart.
+    DatasetViews hidden_handle_views;
+    hidden_handle_views.views.resize(objects.size());
+    std::size_t hidden_handle_count = 0;
+    for (std::size_t i = 0; i < objects.size() && need_partial; ++i) {
+      if (objects[i].label != "mug" || partial_views.views[i].empty())
+        continue;
+      const auto visible = handleVisibleInViews(loadUprightMesh(objects[i]),
+                                                partial_views.views[i], partial_views.poses[i]);
+      auto& kept = partial_views.views[i];
+      std::vector<pcl::PointCloud<pcl::PointXYZ>> shown;
+      for (std::size_t v = 0; v < kept.size(); ++v)
+        (visible[v] ? shown : hidden_handle_views.views[i]).push_back(std::move(kept[v]));
+      hidden_handle_count += hidden_handle_views.views[i].size();
+      kept = std::move(shown);
+    }
 
     std::vector<std::size_t> three_class_objects;
     std::vector<ManifestEntry> three_class_entries;
@@ -311,7 +406,10 @@ main(int argc, char** argv)
         three_class_entries.push_back(objects[i]);
       }
 
-    const auto synthetic = makeSyntheticTrainingObjects(synthetic_per_kind, view_parameters.seed);
+    auto synthetic = makeSyntheticTrainingObjects(synthetic_per_kind, view_parameters.seed);
+    if (with_other)
+      for (auto& object : makeSyntheticOtherObjects(synthetic_other_per_kind, view_parameters.seed))
+        synthetic.push_back(std::move(object));
     std::vector<std::string> synthetic_names, synthetic_labels;
     for (const auto& object : synthetic) {
       synthetic_names.push_back(object.name);
@@ -338,6 +436,8 @@ main(int argc, char** argv)
                                           preprocessing);
       else
         all.partial.entry_names = all.full.entry_names;
+      all.apart_partial = computeFeatureTable(hidden_handle_views.views, labels, names,
+                                              *signature, preprocessing);
       signature_cost[signature_name] = {
           all.full.compute_microseconds + all.partial.compute_microseconds,
           all.full.rows.size() + all.partial.rows.size()};
@@ -353,7 +453,8 @@ main(int argc, char** argv)
       for (std::size_t k = 0; k < three_class_objects.size(); ++k)
         renumber[three_class_objects[k]] = k;
       for (auto [source, target] : {std::make_pair(&all.full, &three.full),
-                                    std::make_pair(&all.partial, &three.partial)}) {
+                                    std::make_pair(&all.partial, &three.partial),
+                                    std::make_pair(&all.apart_partial, &three.apart_partial)}) {
         *target = source->subset(three_class_objects);
         for (auto& o : target->object)
           o = renumber.at(o);
@@ -370,9 +471,12 @@ main(int argc, char** argv)
       for (ExperimentData* data : {&three, &all}) {
         data->extra_full = synthetic_full_table;
         data->extra_partial = synthetic_partial_table;
-        for (FeatureTable* table : {&data->extra_full, &data->extra_partial})
+        for (FeatureTable* table : {&data->extra_full, &data->extra_partial}) {
+          if (data == &three)  // generated "other" objects are negatives of the open set only
+            *table = table->subset(objectsOfClasses(*table, kClasses));
           for (auto& o : table->object)
             o += data->entries.size();
+        }
       }
 
       std::vector<std::pair<std::string, const ExperimentData*>> datasets = {
@@ -387,8 +491,10 @@ main(int argc, char** argv)
               spec.split = split;
               spec.views = views;
               spec.parameters.kernel = kernel;
-              if (data == &all)
-                spec.parameters.rejection_margin = rejection_margin;
+              if (data == &all) {
+                spec.parameters.rejection_margin = rejection.margin;
+                spec.calibrate_rejection = rejection.calibrate;
+              }
               const std::string label = signature_name + " " + kernelName(kernel) + " " +
                                         toString(split) + " " + toString(views);
               rows.push_back({signature_name, objects_name,
@@ -478,7 +584,8 @@ main(int argc, char** argv)
     }
     md << "). Full views: " << view_parameters.full_points << " surface points; partial views: "
        << view_parameters.partial_views << " per object (virtual Kinect, depth noise), "
-       << partial_views.skipped_views << " skipped. "
+       << partial_views.skipped_views << " skipped, " << hidden_handle_count
+       << " mug views without the handle tested apart. "
        << (synthetic.empty() ? std::string()
                              : std::to_string(synthetic.size()) +
                                    " generated objects added to every training side. ") << base.folds << "-fold CV and holdout "
@@ -499,6 +606,32 @@ main(int argc, char** argv)
         md << " (" << percent(mean) << " +- " << percent(deviation) << ")";
       md << " | " << percent(r.pooled.object_accuracy) << " | " << r.pooled.outcomes.size()
          << " | " << describeParameters(r.chosen) << " |\n";
+    }
+    md << "\n## Known and other views, and mugs that do not show their handle\n\n"
+          "Known: views of bottles, plates and mugs answered with their class (a rejected one is "
+          "wrong). Other: views of other objects answered `unknown`. Partial views of a mug that "
+          "show less than a tenth of its handle (`handleVisibleInViews`) are tested apart, never "
+          "trained on, and counted in neither.\n\n"
+          "| objects | split | views | signature | kernel | known right | other rejected | "
+          "hidden-handle mug views (apart) |\n|---|---|---|---|---|---|---|---|\n";
+    for (const auto& row : rows) {
+      const auto& r = row.result;
+      const OpenSetCounts c = openSetCounts(r.pooled);
+      md << "| " << row.objects << " | " << toString(r.spec.split) << " | "
+         << toString(r.spec.views) << " | " << row.signature << " | "
+         << kernelName(r.spec.parameters.kernel) << " | " << c.known_right << "/" << c.known
+         << " (" << percent(c.known ? double(c.known_right) / c.known : 0.0) << ") | ";
+      if (c.other)
+        md << c.other_rejected << "/" << c.other << " ("
+           << percent(double(c.other_rejected) / c.other) << ")";
+      else
+        md << "-";
+      md << " | ";
+      if (c.apart.empty())
+        md << "-";
+      for (auto it = c.apart.begin(); it != c.apart.end(); ++it)
+        md << (it == c.apart.begin() ? "" : ", ") << it->first << " " << it->second;
+      md << " |\n";
     }
     md << "\n## Signature cost\n\n| signature | mean time per view |\n|---|---|\n";
     for (const auto& [name, cost] : signature_cost)

@@ -2,12 +2,16 @@
 // manifest, choosing C, gamma and degree by k-fold cross-validation over dup groups.
 #include "app_main.h"
 #include "progress_bar.h"
+#include "rejection_option.h"
 #include "view_options.h"
 
 #include <pcl_grasp/classifiers/dataset_split.h>
 #include <pcl_grasp/classifiers/dataset_views.h>
 #include <pcl_grasp/classifiers/evaluation_protocol.h>
+#include <pcl_grasp/classifiers/handle_visibility.h>
 #include <pcl_grasp/classifiers/model_bundle.h>
+#include <pcl_grasp/classifiers/rejection_calibration.h>
+#include <pcl_grasp/classifiers/synthetic_training_set.h>
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/signature_estimator.h>
 
@@ -32,7 +36,8 @@ main(int argc, char** argv)
     ViewProtocolParameters view_parameters;
     ViewPreprocessing preprocessing;
     SvmParameters parameters;
-    std::size_t folds = 4;
+    std::size_t folds = 4, synthetic_other_per_kind = 0;
+    std::string rejection_text = "-inf";
     unsigned seed = 1;
     bool no_grid = false, with_other = false, quiet = false;
     view_parameters.partial_views = 8;
@@ -60,9 +65,12 @@ main(int argc, char** argv)
         "probability", po::bool_switch(&parameters.probability), "also fit Platt probabilities")(
         "other", po::bool_switch(&with_other),
         "add the manifest's 'other' objects as negatives of every SVM")(
-        "rejection-margin",
-        po::value(&parameters.rejection_margin)->default_value(parameters.rejection_margin),
-        "predict 'unknown' when every margin is below this (-inf: never)")(
+        "rejection-margin", po::value(&rejection_text)->default_value(rejection_text),
+        "predict 'unknown' when every margin is below this (-inf: never; auto: the margin of the "
+        "best balanced accuracy of known and other views in the cross-validation, with --other)")(
+        "synthetic-other", po::value(&synthetic_other_per_kind)->default_value(0),
+        "with --other: also train on this many generated balls, ellipsoids, boxes and bars of "
+        "each kind as 'other'")(
         "quiet,q", po::bool_switch(&quiet), "no progress bar");
     pcl_grasp_apps::addViewOptions(options, view_parameters, preprocessing);
     po::variables_map vm;
@@ -72,6 +80,11 @@ main(int argc, char** argv)
       return 0;
     }
     po::notify(vm);
+    const pcl_grasp_apps::RejectionOption rejection =
+        pcl_grasp_apps::parseRejectionOption(rejection_text);
+    if (rejection.calibrate && !with_other)
+      throw ParameterError("--rejection-margin auto needs --other (it is chosen on other objects)");
+    parameters.rejection_margin = rejection.margin;
     parameters.kernel = kernelFromName(kernel_name);
     parameters.seed = seed;
     parameters.validate();
@@ -93,12 +106,26 @@ main(int argc, char** argv)
     const auto started = std::chrono::steady_clock::now();
     pcl_grasp_apps::ProgressBar bar(!quiet);
     FeatureTable table;
-    std::size_t skipped_views = 0;
+    std::size_t skipped_views = 0, hidden_handle_views = 0;
     for (const auto kind : view_kinds) {
       const std::string label = std::string(toString(kind)) + " views";
-      const DatasetViews views = makeDatasetViews(
+      DatasetViews views = makeDatasetViews(
           objects, kind, view_parameters,
           [&](std::size_t d, std::size_t t) { bar.update(label, d, t); });
+      // A mug view that does not show the handle is no example of a mug.
+      for (std::size_t i = 0; i < objects.size() && kind == ViewProtocol::partial; ++i) {
+        if (objects[i].label != "mug" || views.views[i].empty())
+          continue;
+        const auto visible =
+            handleVisibleInViews(loadUprightMesh(objects[i]), views.views[i], views.poses[i]);
+        std::vector<pcl::PointCloud<pcl::PointXYZ>> shown;
+        for (std::size_t v = 0; v < visible.size(); ++v)
+          if (visible[v])
+            shown.push_back(std::move(views.views[i][v]));
+          else
+            ++hidden_handle_views;
+        views.views[i] = std::move(shown);
+      }
       for (const auto& failure : views.failures)
         std::cerr << "pcl_grasp_train: warning: " << failure << '\n';
       skipped_views += views.skipped_views;
@@ -109,8 +136,26 @@ main(int argc, char** argv)
         std::cerr << "pcl_grasp_train: warning: " << failure << '\n';
       table.append(part);
     }
+    // Generated "other" objects always train: their object indices follow the manifest's, so no
+    // cross-validation fold tests them.
+    const auto generated =
+        with_other ? makeSyntheticOtherObjects(synthetic_other_per_kind, view_parameters.seed)
+                   : std::vector<LabelledMesh>{};
+    std::vector<std::string> generated_names, generated_labels;
+    for (const auto& object : generated) {
+      generated_names.push_back(object.name);
+      generated_labels.push_back(object.label);
+    }
+    for (const auto kind : view_kinds) {
+      FeatureTable part =
+          computeFeatureTable(makeSyntheticViews(generated, kind, view_parameters).views,
+                              generated_labels, generated_names, *signature, preprocessing);
+      for (auto& o : part.object)
+        o += objects.size();
+      table.append(part);
+    }
 
-    std::vector<std::size_t> every(objects.size());
+    std::vector<std::size_t> every(objects.size() + generated.size());
     for (std::size_t i = 0; i < every.size(); ++i)
       every[i] = i;
     const auto cv_folds =
@@ -121,6 +166,11 @@ main(int argc, char** argv)
                               &cv_accuracy, [&](std::size_t d, std::size_t t) {
                                 bar.update("grid search", d, t);
                               });
+    RejectionCalibration calibration;
+    if (rejection.calibrate) {
+      calibration = calibrateRejectionMargin(table, table, every, cv_folds, classes, parameters);
+      parameters.rejection_margin = calibration.margin;
+    }
     const EvaluationResult cv =
         evaluateFolds(table, table, every, cv_folds, classes, parameters);
     cv_accuracy = cv.accuracy;
@@ -154,14 +204,25 @@ main(int argc, char** argv)
         {"partial_views", std::to_string(view_parameters.partial_views)},
         {"view_seed", std::to_string(view_parameters.seed)},
         {"skipped_views", std::to_string(skipped_views)},
+        {"hidden_handle_views_left_out", std::to_string(hidden_handle_views)},
         {"preprocessing", preprocessing.toString()},
         {"cv", std::to_string(folds) + "-fold stratified over dup groups, seed " +
                    std::to_string(seed)},
         {"cv_accuracy", std::to_string(cv_accuracy)},
         {"cv_per_class", per_class.str()},
         {"parameters", parameters.toString()},
+        {"generated_other", std::to_string(generated.size())},
         {"trained", date},
         {"command", command.str()}};
+    if (rejection.calibrate) {
+      std::ostringstream text;
+      text << std::setprecision(4) << "margin " << calibration.margin
+           << " chosen on the cross-validation's " << calibration.known_views << " known and "
+           << calibration.other_views << " other views: known right " << calibration.known_accuracy
+           << ", other rejected " << calibration.other_rejection << ", balanced "
+           << calibration.balanced_accuracy;
+      metadata["rejection_calibration"] = text.str();
+    }
     saveBundle(output, svm, signature->configuration(), signature->size(), metadata);
 
     const double seconds =

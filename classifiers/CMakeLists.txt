@@ -13,12 +13,14 @@ pcl_grasp_add_module(classifiers
     src/evaluation_protocol.cpp
     src/feature_scaling.cpp
     src/feature_table.cpp
+    src/handle_visibility.cpp
     src/libsvm_model_file.cpp
     src/model_bundle.cpp
     src/object_views.cpp
     src/one_vs_rest_svm.cpp
     src/prediction.cpp
     src/real_segments.cpp
+    src/rejection_calibration.cpp
     src/svm_parameters.cpp
     src/synthetic_training_set.cpp
     src/text_format.cpp

@@ -10,6 +10,8 @@ pcl_grasp_add_module(features
     src/projected_circle_fit.cpp
     src/projected_ends.cpp
     src/projected_rectangle_fit.cpp
+    src/radial_profile_estimation.cpp
+    src/radial_profile_signature_estimator.cpp
     src/shape_signature.cpp
     src/shape_signature_estimation.cpp
     src/shape_signature_estimator.cpp

@@ -44,7 +44,7 @@ EvaluationAccumulator::addSplit(const FeatureTable& train_table,
                                 const std::vector<std::size_t>& train_objects,
                                 const FeatureTable& test_table,
                                 const std::vector<std::size_t>& test_objects,
-                                const SvmParameters& parameters)
+                                const SvmParameters& parameters, const FeatureTable* apart_table)
 {
   const FeatureTable train = train_table.subset(train_objects);
   const FeatureTable test = test_table.subset(test_objects);
@@ -64,6 +64,14 @@ EvaluationAccumulator::addSplit(const FeatureTable& train_table,
     confusion_.add(test.labels[i], prediction.label);
     outcomes_.push_back({test.object[i], test.labels[i], prediction.label, prediction.margins});
   }
+  if (!apart_table)
+    return;
+  const FeatureTable apart = apart_table->subset(test_objects);
+  for (std::size_t i = 0; i < apart.rows.size(); ++i) {
+    const Prediction prediction = svm.predict(apart.rows[i]);
+    apart_outcomes_.push_back(
+        {apart.object[i], apart.labels[i], prediction.label, prediction.margins});
+  }
 }
 
 void
@@ -75,6 +83,8 @@ EvaluationAccumulator::merge(const EvaluationAccumulator& other)
     per_class_[c].merge(other.per_class_[c]);
   confusion_.merge(other.confusion_);
   outcomes_.insert(outcomes_.end(), other.outcomes_.begin(), other.outcomes_.end());
+  apart_outcomes_.insert(apart_outcomes_.end(), other.apart_outcomes_.begin(),
+                         other.apart_outcomes_.end());
 }
 
 EvaluationResult
@@ -84,6 +94,7 @@ EvaluationAccumulator::result() const
   result.classes = classes_;
   result.confusion = confusion_;
   result.outcomes = outcomes_;
+  result.apart_outcomes = apart_outcomes_;
   for (const auto& accumulator : per_class_)
     result.per_class.push_back(accumulator.metrics());
   std::size_t correct = 0;

@@ -12,12 +12,14 @@ makeDatasetViews(const std::vector<ManifestEntry>& entries, ViewProtocol protoco
   validateViewProtocolParameters(parameters);
   DatasetViews result;
   result.views.resize(entries.size());
+  result.poses.resize(entries.size());
   for (std::size_t i = 0; i < entries.size(); ++i) {
     try {
       ViewReport report;
       result.views[i] = makeViews(loadUprightMesh(entries[i]), protocol, parameters,
                                   objectSeed(entries[i]), &report);
       result.skipped_views += report.skipped_views;
+      result.poses[i] = std::move(report.poses);
     }
     catch (const InputError& error) {
       result.failures.push_back(entries[i].relative_path + ": " + error.what());

@@ -1,6 +1,7 @@
 #include <pcl_grasp/classifiers/evaluation_protocol.h>
 
 #include <pcl_grasp/classifiers/dataset_split.h>
+#include <pcl_grasp/classifiers/rejection_calibration.h>
 #include <pcl_grasp/core/errors.h>
 
 #include <algorithm>
@@ -110,15 +111,15 @@ runExperiment(const ExperimentData& data, const ExperimentSpec& spec,
     throw ParameterError("runExperiment: repeats must be at least 1");
   spec.parameters.validate();
 
+  // Every view of the training objects trains, whichever kind is tested (the shipped model's
+  // recipe): a full-view test then also sees a model that learnt from partial views.
   FeatureTable train_table = data.full;
-  const FeatureTable* test_table = &data.full;
-  if (spec.views == ViewProtocol::partial) {
-    train_table.append(data.partial);
-    test_table = &data.partial;
-  }
+  train_table.append(data.partial);
+  const FeatureTable* test_table =
+      spec.views == ViewProtocol::partial ? &data.partial : &data.full;
   std::vector<std::size_t> extra_objects;
   for (const FeatureTable* extra : {&data.extra_full, &data.extra_partial}) {
-    if (extra->rows.empty() || (extra == &data.extra_partial && spec.views == ViewProtocol::full))
+    if (extra->rows.empty())
       continue;
     train_table.append(*extra);
     for (const auto object : extra->object) {
@@ -156,7 +157,7 @@ runExperiment(const ExperimentData& data, const ExperimentSpec& spec,
       std::vector<std::size_t> train_objects = tested_side_objects;
       train_objects.insert(train_objects.end(), extra_objects.begin(), extra_objects.end());
       SvmParameters parameters = spec.parameters;
-      if (spec.grid) {
+      if (spec.grid || spec.calibrate_rejection) {
         // Inner folds over the dataset's objects only: generated objects always train.
         const auto inner_positions = stratifiedGroupKFold(
             pickValues(labels, tested_side_objects), pickValues(groups, tested_side_objects),
@@ -164,11 +165,18 @@ runExperiment(const ExperimentData& data, const ExperimentSpec& spec,
         std::vector<std::vector<std::size_t>> inner;
         for (const auto& positions : inner_positions)
           inner.push_back(pick(tested_side_objects, positions));
-        parameters = gridSearch(train_table, train_objects, inner, spec.classes,
-                                spec.parameters, spec.grid_values);
+        if (spec.grid)
+          parameters = gridSearch(train_table, train_objects, inner, spec.classes,
+                                  spec.parameters, spec.grid_values);
+        if (spec.calibrate_rejection)
+          parameters.rejection_margin =
+              calibrateRejectionMargin(train_table, *test_table, train_objects, inner,
+                                       spec.classes, parameters)
+                  .margin;
       }
       result.chosen.push_back(parameters);
-      pass.addSplit(train_table, train_objects, *test_table, test_objects, parameters);
+      pass.addSplit(train_table, train_objects, *test_table, test_objects, parameters,
+                    spec.views == ViewProtocol::partial ? &data.apart_partial : nullptr);
       if (progress)
         progress(++done_steps, total_steps);
     }

@@ -2,6 +2,7 @@
 
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/synthetic/household_objects.h>
+#include <pcl_grasp/synthetic/primitives.h>
 
 #include <Eigen/Geometry>
 
@@ -91,6 +92,37 @@ makeSyntheticTrainingObjects(std::size_t per_kind, unsigned seed)
       p.segments = kSegments;
       objects.push_back({"synthetic/plate_" + n, "plate", makePlate(p)});
     }
+  }
+  return objects;
+}
+
+std::vector<LabelledMesh>
+makeSyntheticOtherObjects(std::size_t per_kind, unsigned seed)
+{
+  if (per_kind > 10000)
+    throw ParameterError("makeSyntheticOtherObjects: per_kind must be at most 10000, got " +
+                         std::to_string(per_kind));
+  std::mt19937_64 random(seed + 7919);
+  const auto uniform = [&](float lo, float hi) {
+    return std::uniform_real_distribution<float>(lo, hi)(random);
+  };
+  const auto scaled = [](TriangleMesh mesh, const Eigen::Vector3f& scale) {
+    mesh.transform(Eigen::Affine3f(Eigen::Scaling(scale)));
+    return mesh;
+  };
+  std::vector<LabelledMesh> objects;
+  for (std::size_t i = 0; i < per_kind; ++i) {
+    const std::string n = std::to_string(i);
+    objects.push_back({"synthetic/ball_" + n, "other", makeSphere(uniform(0.02f, 0.08f), 32, 16)});
+    // The unit sphere rests on z = 0 (centre at z = 1), so scaling keeps it on the table.
+    const Eigen::Vector3f axes(uniform(0.015f, 0.1f), uniform(0.015f, 0.1f), uniform(0.015f, 0.1f));
+    objects.push_back(
+        {"synthetic/ellipsoid_" + n, "other", scaled(makeSphere(1.f, 32, 16), axes)});
+    objects.push_back({"synthetic/box_" + n, "other",
+                       makeBox(uniform(0.02f, 0.25f), uniform(0.02f, 0.25f), uniform(0.02f, 0.25f))});
+    const float width = uniform(0.015f, 0.05f);
+    objects.push_back({"synthetic/bar_" + n, "other",
+                       makeBox(width * uniform(3.f, 8.f), width, width * uniform(0.3f, 1.f))});
   }
   return objects;
 }

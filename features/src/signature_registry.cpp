@@ -2,6 +2,7 @@
 #include <pcl_grasp/core/named_registry.h>
 #include <pcl_grasp/features/concatenated_signature_estimator.h>
 #include <pcl_grasp/features/esf_signature_estimator.h>
+#include <pcl_grasp/features/radial_profile_signature_estimator.h>
 #include <pcl_grasp/features/shape_signature_estimator.h>
 #include <pcl_grasp/features/signature_estimator.h>
 #include <pcl_grasp/features/vfh_signature_estimator.h>
@@ -21,6 +22,7 @@ registry()
       {"ours", []() { return std::make_shared<ShapeSignatureEstimator>(); }},
       {"esf", []() { return std::make_shared<EsfSignatureEstimator>(); }},
       {"vfh", []() { return std::make_shared<VfhSignatureEstimator>(); }},
+      {"profile", []() { return std::make_shared<RadialProfileSignatureEstimator>(); }},
   });
   return instance;
 }

@@ -30,6 +30,9 @@ struct EvaluationResult
   std::vector<RowOutcome> outcomes;
   /** Correct / tested rows; a truth outside classes counts as correct when rejected. */
   double accuracy = 0.0;
+  /** Rows tested apart (a mug view that does not show the handle): predicted by the same models,
+   * counted in none of the figures above. */
+  std::vector<RowOutcome> apart_outcomes;
   /** Accuracy per object: an object's views each vote; the share of objects whose views are all
    * correct is not used, this is the mean over objects of their views' accuracy. */
   double object_accuracy = 0.0;
@@ -45,11 +48,12 @@ public:
   explicit EvaluationAccumulator(const std::vector<std::string>& classes,
                                  bool training_error = true);
 
-  /** Trains on train_table's rows of train_objects, tests on test_table's rows of test_objects. */
+  /** Trains on train_table's rows of train_objects, tests on test_table's rows of test_objects,
+   * and, if given, predicts apart_table's rows of test_objects into apart_outcomes. */
   void
   addSplit(const FeatureTable& train_table, const std::vector<std::size_t>& train_objects,
            const FeatureTable& test_table, const std::vector<std::size_t>& test_objects,
-           const SvmParameters& parameters);
+           const SvmParameters& parameters, const FeatureTable* apart_table = nullptr);
 
   /** Adds every outcome and count of other (same classes). */
   void
@@ -64,6 +68,7 @@ private:
   std::vector<BinaryMetricsAccumulator> per_class_;
   ConfusionMatrix confusion_;
   std::vector<RowOutcome> outcomes_;
+  std::vector<RowOutcome> apart_outcomes_;
 };
 
 /** Trains on train_table's rows of train_objects and tests on test_table's rows of test_objects

@@ -16,6 +16,7 @@ namespace pcl_grasp
 struct DatasetViews
 {
   ObjectViews views;  ///< views[i]: the clouds of entries[i] (empty if it failed to load)
+  std::vector<std::vector<ViewPose>> poses;  ///< poses[i][v]: how views[i][v] was made
   std::vector<std::string> failures;  ///< "<relative path>: <message>" per object that failed
   std::size_t skipped_views = 0;      ///< partial views given up (too few points)
 };

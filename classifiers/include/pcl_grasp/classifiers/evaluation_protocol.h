@@ -36,8 +36,8 @@ parseSplitKind(const std::string& name);
 struct ExperimentSpec
 {
   SplitKind split = SplitKind::cv;
-  /** full: train and test on full views. partial: train on full and partial views of the
-   * training objects, test on the partial views of the testing objects (what a robot sees). */
+  /** The tested views of the testing objects: full, or partial (what a robot sees). Either way
+   * the model trains on every view (full and partial) the data holds of the training objects. */
   ViewProtocol views = ViewProtocol::full;
   SvmParameters parameters;  ///< kernel and fixed fields; C, gamma, degree if grid is off
   std::vector<std::string> classes = {"bottle", "plate", "mug"};
@@ -47,6 +47,9 @@ struct ExperimentSpec
   /** Choose C, gamma, degree by an inner 3-fold CV on each training side (nested CV). */
   bool grid = true;
   ParameterGrid grid_values;
+  /** Choose the rejection margin on each training side by the same inner 3-fold CV
+   * (calibrateRejectionMargin), instead of parameters.rejection_margin. */
+  bool calibrate_rejection = false;
 };
 
 /** The objects and their signature rows: object i is entries[i]; full and partial hold rows of
@@ -61,6 +64,10 @@ struct ExperimentData
    * object indices are entries.size() and up. full and partial as above. */
   FeatureTable extra_full;
   FeatureTable extra_partial;
+  /** Partial views tested apart, never trained on (mug views that do not show the handle:
+   * handleVisibleInViews): with the partial views, each fold's model predicts those of its test
+   * objects into the result's pooled.apart_outcomes. */
+  FeatureTable apart_partial;
 };
 
 struct ExperimentResult
@@ -70,7 +77,8 @@ struct ExperimentResult
   EvaluationResult pooled;
   /** Row accuracy of each repeat (cv, holdout) or of the single pass (source). */
   std::vector<double> repeat_accuracy;
-  /** The parameters used on each training side, in order. */
+  /** The parameters used on each training side, in order (rejection_margin the calibrated one
+   * with calibrate_rejection). */
   std::vector<SvmParameters> chosen;
 };
 

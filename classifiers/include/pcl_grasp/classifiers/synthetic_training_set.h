@@ -12,7 +12,7 @@ namespace pcl_grasp
 struct LabelledMesh
 {
   std::string name;   ///< e.g. "synthetic/can_3"
-  std::string label;  ///< bottle, plate or mug
+  std::string label;  ///< bottle, plate, mug or other
   TriangleMesh mesh;
 };
 
@@ -24,5 +24,13 @@ struct LabelledMesh
  * seed. Throws ParameterError if per_kind exceeds 10000. */
 std::vector<LabelledMesh>
 makeSyntheticTrainingObjects(std::size_t per_kind, unsigned seed = 1);
+
+/** per_kind generated objects of each of four shapes that are none of the three classes, labelled
+ * "other", as negatives that teach the classifier where "unknown" lies: balls (radius 2-8 cm),
+ * ellipsoids (semi-axes 1.5-10 cm, standing on their lowest point: fruit, eggs, toys), boxes
+ * (sides 2-25 cm) and long bars lying flat (3-8 times longer than wide: tools, remotes).
+ * Deterministic for a seed. Throws ParameterError if per_kind exceeds 10000. */
+std::vector<LabelledMesh>
+makeSyntheticOtherObjects(std::size_t per_kind, unsigned seed = 1);
 
 }  // namespace pcl_grasp
