@@ -14,6 +14,7 @@
 #include <boost/program_options.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -66,7 +67,7 @@ int
 main(int argc, char** argv)
 {
   return pcl_grasp_apps::runApp("pcl_grasp_filter", [&]() {
-    std::string input, output, units = "m", up = "+Z", rotation, crop;
+    std::string input, output, units = "m", up = "+Z", rotation, crop, neighbour_outliers;
     std::size_t points = 5000;
     std::uint32_t seed = 0;
     float voxel = 0.f;
@@ -78,7 +79,7 @@ main(int argc, char** argv)
     po::options_description options(
         "Usage: pcl_grasp_filter FILE [options]\n"
         "Loads a PCD, PLY, OBJ, STL or OFF file (meshes are sampled by area), runs the filter\n"
-        "stages in the order crop, voxel grid, outlier removal, alignment, and prints what each\n"
+        "stages in the order crop, voxel grid, outlier removals, alignment, and prints what each\n"
         "stage left");
     options.add_options()("help,h", "show this help")(
         "output,o", po::value(&output), "write the filtered cloud to this PCD (binary)")(
@@ -92,6 +93,9 @@ main(int argc, char** argv)
         "remove-outliers", po::bool_switch(&remove_outliers), "statistical outlier removal")(
         "mean-k", po::value(&mean_k)->default_value(mean_k), "outlier removal: neighbours")(
         "stddev", po::value(&stddev)->default_value(stddev), "outlier removal: stddev multiplier")(
+        "neighbour-outliers", po::value(&neighbour_outliers)->value_name("CELL,MIN"),
+        "voxel-neighbour outlier removal: keep a point when the 3x3x3 cells (CELL m) around "
+        "its own hold at least MIN points")(
         "align", po::bool_switch(&align),
         "upright alignment: base on z = 0, centre on the Z axis, principal horizontal axis to X")(
         "principal-axes", po::bool_switch(&principal_axes),
@@ -123,6 +127,13 @@ main(int argc, char** argv)
       stages.push_back(pcl_grasp::makeVoxelGridStage<PointT>({voxel, 1}));
     if (remove_outliers)
       stages.push_back(pcl_grasp::makeOutlierRemovalStage<PointT>({mean_k, stddev}));
+    if (!neighbour_outliers.empty()) {
+      const auto v = parseNumbers(neighbour_outliers, 2, "neighbour-outliers");
+      if (!(v[1] >= 1.f) || v[1] != std::floor(v[1]))
+        throw pcl_grasp::ParameterError("--neighbour-outliers: MIN must be a whole number >= 1");
+      stages.push_back(pcl_grasp::makeVoxelNeighbourOutlierRemovalStage<PointT>(
+          {v[0], static_cast<unsigned int>(v[1])}));
+    }
     if (align) {
       pcl_grasp::UprightAlignmentParameters p;
       p.normalize_yaw = true;

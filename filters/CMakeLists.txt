@@ -1,5 +1,6 @@
 # pcl_grasp::filters: mesh sampling, the virtual scanner, upright and principal-axes alignment, and
-# the pipeline's filter stages around PCL's CropBox, VoxelGrid and StatisticalOutlierRemoval.
+# the pipeline's filter stages around PCL's CropBox, VoxelGrid and StatisticalOutlierRemoval, and our
+# VoxelNeighbourOutlierRemoval.
 pcl_grasp_add_module(filters
   SOURCES
     src/alignment_stage.cpp
@@ -11,4 +12,6 @@ pcl_grasp_add_module(filters
     src/upright_alignment.cpp
     src/virtual_scanner.cpp
     src/voxel_grid_stage.cpp
+    src/voxel_neighbour_outlier_removal.cpp
+    src/voxel_neighbour_outlier_removal_stage.cpp
   DEPENDS pcl_grasp_core)

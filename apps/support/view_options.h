@@ -2,6 +2,8 @@
 
 #include <pcl_grasp/classifiers/feature_table.h>
 #include <pcl_grasp/classifiers/object_views.h>
+#include <pcl_grasp/pipeline/filter_stage_registry.h>
+#include <pcl_grasp/pipeline/pipeline_config.h>
 
 #include <boost/program_options.hpp>
 
@@ -9,7 +11,8 @@ namespace pcl_grasp_apps
 {
 /** The options that say how training and evaluation views are made and filtered (shared by
  * pcl_grasp_train and pcl_grasp_eval, so that a model and its evaluation use the same words).
- * The defaults shown are the values the structs hold when this is called. */
+ * The defaults shown are the values the structs hold when this is called. --filters builds the
+ * stages when the options are notified (a bad file is a ConfigError then). */
 inline void
 addViewOptions(boost::program_options::options_description& options,
                pcl_grasp::ViewProtocolParameters& views, pcl_grasp::ViewPreprocessing& filters)
@@ -27,7 +30,16 @@ addViewOptions(boost::program_options::options_description& options,
       "outlier-k", po::value(&filters.outlier_mean_k)->default_value(filters.outlier_mean_k),
       "StatisticalOutlierRemoval neighbours applied to every view; 0: off")(
       "outlier-std", po::value(&filters.outlier_stddev)->default_value(filters.outlier_stddev),
-      "StatisticalOutlierRemoval standard-deviation multiplier");
+      "StatisticalOutlierRemoval standard-deviation multiplier")(
+      "filters",
+      po::value<std::string>()->value_name("PATH")->notifier([&filters](const std::string& path) {
+        const pcl_grasp::PipelineConfig config = pcl_grasp::loadPipelineConfig(path);
+        filters.stages = pcl_grasp::makeFilterStages<pcl::PointXYZ>(config.filters, config.source);
+        filters.stages_source = path;
+      }),
+      "apply the filters: list of this pipeline configuration (e.g. models/default/pipeline.yaml, "
+      "exactly what the pipeline runs) to every view before the signature, instead of "
+      "--voxel-leaf and --outlier-k");
 }
 
 }  // namespace pcl_grasp_apps

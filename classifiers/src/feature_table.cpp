@@ -59,6 +59,13 @@ ViewPreprocessing::toString() const
 {
   std::ostringstream out;
   out.imbue(std::locale::classic());
+  if (!stages.empty()) {
+    out << "filters=" << stages_source << " (";
+    for (std::size_t i = 0; i < stages.size(); ++i)
+      out << (i ? ", " : "") << stages[i]->name();
+    out << ")";
+    return out.str();
+  }
   out << "voxel_leaf_m=" << voxel_leaf_m << " outlier_mean_k=" << outlier_mean_k
       << " outlier_stddev=" << outlier_stddev;
   return out.str();
@@ -69,6 +76,17 @@ prepareForSignature(const pcl::PointCloud<pcl::PointXYZ>& table_frame_cloud,
                     const ViewPreprocessing& preprocessing)
 {
   auto cloud = table_frame_cloud.makeShared();
+  if (!preprocessing.stages.empty()) {
+    if (preprocessing.voxel_leaf_m > 0.f || preprocessing.outlier_mean_k > 0)
+      throw ParameterError("ViewPreprocessing: filter stages (" + preprocessing.stages_source +
+                           ") replace voxel_leaf_m and outlier_mean_k; set one or the other");
+    for (const auto& stage : preprocessing.stages) {
+      auto filtered = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+      stage->apply(cloud, *filtered);
+      cloud = filtered;
+    }
+    return alignForSignature(*cloud);
+  }
   if (preprocessing.voxel_leaf_m > 0.f) {
     VoxelGridParameters parameters;
     parameters.leaf_size_m = preprocessing.voxel_leaf_m;

@@ -17,3 +17,10 @@
 PCL_GRASP_INSTANTIATE_FILTER_STAGE_FACTORIES(pcl::PointXYZ)
 PCL_GRASP_INSTANTIATE_FILTER_STAGE_FACTORIES(pcl::PointXYZRGB)
 PCL_GRASP_INSTANTIATE_FILTER_STAGE_FACTORIES(pcl::PointNormal)
+
+template pcl_grasp::FilterStage<pcl::PointXYZ>::Ptr
+pcl_grasp::makeVoxelNeighbourOutlierRemovalStage<pcl::PointXYZ>(
+    const pcl_grasp::VoxelNeighbourOutlierRemovalParameters&, const std::string&);
+template pcl_grasp::FilterStage<pcl::PointXYZRGB>::Ptr
+pcl_grasp::makeVoxelNeighbourOutlierRemovalStage<pcl::PointXYZRGB>(
+    const pcl_grasp::VoxelNeighbourOutlierRemovalParameters&, const std::string&);

@@ -2,12 +2,14 @@
 #include <pcl_grasp/core/named_registry.h>
 #include <pcl_grasp/filters/filter_stages.h>
 #include <pcl_grasp/pipeline/filter_stage_registry.h>
+#include <pcl_grasp/pipeline/pipeline_config.h>
 
 #include <pcl/point_types.h>
 
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <type_traits>
 
 namespace pcl_grasp
 {
@@ -44,6 +46,18 @@ builtInFilterStages()
     p.finish();
     return makeOutlierRemovalStage<PointT>(parameters, name);
   };
+  // VoxelNeighbourOutlierRemoval is built for the point types of an object view only.
+  if constexpr (!std::is_same_v<PointT, pcl::PointNormal>) {
+    factories["voxel_neighbour_outlier_removal"] = [](const std::string& name,
+                                                      const YAML::Node& node) {
+      StageParameters p(node);
+      VoxelNeighbourOutlierRemovalParameters parameters;
+      parameters.cell_size_m = p.get("cell_size_m", parameters.cell_size_m);
+      parameters.min_block_points = p.get("min_block_points", parameters.min_block_points);
+      p.finish();
+      return makeVoxelNeighbourOutlierRemovalStage<PointT>(parameters, name);
+    };
+  }
   return factories;
 }
 
@@ -112,6 +126,34 @@ makeFilterStage(const std::string& type, const std::string& name, const YAML::No
   if (!stage)
     throw ConfigError("the factory of filter stage type '" + type + "' returned no stage");
   return stage;
+}
+
+namespace pipeline_detail
+{
+std::string
+configMessage(const std::string& source, const std::string& key, const std::string& message);
+}  // namespace pipeline_detail
+
+template <typename PointT>
+std::vector<typename FilterStage<PointT>::Ptr>
+makeFilterStages(const std::vector<FilterStageConfig>& filters, const std::string& source)
+{
+  using pipeline_detail::configMessage;
+  std::vector<typename FilterStage<PointT>::Ptr> stages;
+  for (std::size_t i = 0; i < filters.size(); ++i) {
+    const auto& entry = filters[i];
+    const std::string key = "filters[" + std::to_string(i) + "] (" + entry.name + ")";
+    try {
+      stages.push_back(makeFilterStage<PointT>(entry.type, entry.name, entry.parameters));
+    }
+    catch (const ConfigError& e) {
+      throw ConfigError(configMessage(source, key, e.what()));
+    }
+    catch (const ParameterError& e) {
+      throw ConfigError(configMessage(source, key, e.what()));
+    }
+  }
+  return stages;
 }
 
 StageParameters::StageParameters(const YAML::Node& node) : node_(node)
@@ -218,7 +260,9 @@ StageParameters::finish() const
   template void registerFilterStage<T>(const std::string&, FilterStageFactory<T>);                \
   template std::vector<std::string> filterStageNames<T>();                                         \
   template FilterStage<T>::Ptr makeFilterStage<T>(const std::string&, const std::string&,          \
-                                                  const YAML::Node&);
+                                                  const YAML::Node&);                              \
+  template std::vector<FilterStage<T>::Ptr> makeFilterStages<T>(                                   \
+      const std::vector<FilterStageConfig>&, const std::string&);
 PCL_GRASP_INSTANTIATE_FILTER_REGISTRY(pcl::PointXYZ)
 PCL_GRASP_INSTANTIATE_FILTER_REGISTRY(pcl::PointXYZRGB)
 PCL_GRASP_INSTANTIATE_FILTER_REGISTRY(pcl::PointNormal)

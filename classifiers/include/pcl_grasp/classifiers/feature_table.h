@@ -1,6 +1,7 @@
 #pragma once
 
 #include <pcl_grasp/features/signature_estimator.h>
+#include <pcl_grasp/filters/filter_stage.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -39,19 +40,27 @@ struct FeatureTable
 using ObjectViews = std::vector<std::vector<pcl::PointCloud<pcl::PointXYZ>>>;
 
 /** Filters run on every view before alignment, as a pipeline's filter stages would: a training
- * view must look like what the pipeline hands the signature at run time. Zero turns a step off. */
+ * view must look like what the pipeline hands the signature at run time. Either the stages of a
+ * pipeline configuration's `filters:` list (makeFilterStages), or the two steps below (zero turns
+ * a step off); not both. */
 struct ViewPreprocessing
 {
   float voxel_leaf_m = 0.f;         ///< VoxelGrid leaf (m); 0: off
   int outlier_mean_k = 0;           ///< StatisticalOutlierRemoval neighbours; 0: off
   double outlier_stddev = 2.0;      ///< StatisticalOutlierRemoval multiplier
+  /** Run in order instead of the two steps above when not empty. */
+  std::vector<FilterStage<pcl::PointXYZ>::Ptr> stages;
+  /** Where the stages came from (the configuration file), for toString. */
+  std::string stages_source;
 
-  /** "voxel_leaf_m=0.003 outlier_mean_k=20 outlier_stddev=2", for bundle metadata. */
+  /** "voxel_leaf_m=0.003 outlier_mean_k=20 outlier_stddev=2", or "filters=<stages_source>
+   * (<stage names>)", for bundle metadata. */
   std::string
   toString() const;
 };
 
-/** The preprocessing steps, then alignForSignature. */
+/** The preprocessing steps, then alignForSignature. Throws ParameterError when both stages and
+ * voxel_leaf_m or outlier_mean_k are set. */
 pcl::PointCloud<pcl::PointXYZ>
 prepareForSignature(const pcl::PointCloud<pcl::PointXYZ>& table_frame_cloud,
                     const ViewPreprocessing& preprocessing);

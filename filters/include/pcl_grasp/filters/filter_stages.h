@@ -12,6 +12,7 @@
 #include <pcl_grasp/filters/principal_axes_alignment.h>
 #include <pcl_grasp/filters/upright_alignment.h>
 #include <pcl_grasp/filters/voxel_grid_stage.h>
+#include <pcl_grasp/filters/voxel_neighbour_outlier_removal_stage.h>
 
 #include <Eigen/Core>
 
@@ -43,6 +44,14 @@ template <typename PointT>
 typename FilterStage<PointT>::Ptr
 makeOutlierRemovalStage(const OutlierRemovalParameters& parameters,
                         const std::string& name = "outlier_removal");
+
+/** VoxelNeighbourOutlierRemoval, see VoxelNeighbourOutlierRemovalStage; for pcl::PointXYZ and
+ * pcl::PointXYZRGB only. */
+template <typename PointT>
+typename FilterStage<PointT>::Ptr
+makeVoxelNeighbourOutlierRemovalStage(
+    const VoxelNeighbourOutlierRemovalParameters& parameters,
+    const std::string& name = "voxel_neighbour_outlier_removal");
 
 /** UprightAlignment; the stage's transform() is the alignment's. */
 template <typename PointT>

@@ -6,6 +6,7 @@
 #include <pcl_grasp/filters/impl/outlier_removal_stage.hpp>
 #include <pcl_grasp/filters/impl/pcl_filter_stage.hpp>
 #include <pcl_grasp/filters/impl/voxel_grid_stage.hpp>
+#include <pcl_grasp/filters/impl/voxel_neighbour_outlier_removal_stage.hpp>
 
 #include <pcl/filters/crop_box.h>
 
@@ -54,6 +55,14 @@ typename FilterStage<PointT>::Ptr
 makeOutlierRemovalStage(const OutlierRemovalParameters& parameters, const std::string& name)
 {
   return std::make_shared<OutlierRemovalStage<PointT>>(name, parameters);
+}
+
+template <typename PointT>
+typename FilterStage<PointT>::Ptr
+makeVoxelNeighbourOutlierRemovalStage(const VoxelNeighbourOutlierRemovalParameters& parameters,
+                                      const std::string& name)
+{
+  return std::make_shared<VoxelNeighbourOutlierRemovalStage<PointT>>(name, parameters);
 }
 
 template <typename PointT>

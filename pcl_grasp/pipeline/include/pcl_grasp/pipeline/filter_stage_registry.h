@@ -23,7 +23,8 @@ using FilterStageFactory =
 
 /** Adds (or replaces) a filter stage type for one point type, so that a pipeline configuration can
  * name it under `filters: - type: <type>`. Built in for pcl::PointXYZ, pcl::PointXYZRGB and
- * pcl::PointNormal: "crop_box", "voxel_grid", "outlier_removal". Throws ParameterError for an
+ * pcl::PointNormal: "crop_box", "voxel_grid", "outlier_removal"; for pcl::PointXYZ and pcl::PointXYZRGB
+ * also "voxel_neighbour_outlier_removal". Throws ParameterError for an
  * empty type or a null factory. Safe to call from several threads. */
 template <typename PointT>
 void
@@ -39,6 +40,15 @@ filterStageNames();
 template <typename PointT>
 typename FilterStage<PointT>::Ptr
 makeFilterStage(const std::string& type, const std::string& name, const YAML::Node& parameters);
+
+struct FilterStageConfig;
+
+/** The stages of a configuration's `filters:` list, in order, built as Pipeline builds them (so a
+ * caller that filters views itself, as training does, runs exactly the shipped filters). Throws
+ * ConfigError "<source>: filters[<i>] (<name>): ..." for an unknown type or bad parameters. */
+template <typename PointT>
+std::vector<typename FilterStage<PointT>::Ptr>
+makeFilterStages(const std::vector<FilterStageConfig>& filters, const std::string& source);
 
 /** Reads a stage's parameter map with type checks: every get names the key in its ConfigError,
  * and finish() rejects keys nobody read (a misspelt parameter is an error, not a silent default).

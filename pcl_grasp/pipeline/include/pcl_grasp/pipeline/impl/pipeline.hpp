@@ -51,19 +51,8 @@ template <typename PointT>
 Pipeline<PointT>::Pipeline(const PipelineConfig& config)
 {
   using pipeline_detail::configMessage;
-  for (std::size_t i = 0; i < config.filters.size(); ++i) {
-    const auto& entry = config.filters[i];
-    const std::string key = "filters[" + std::to_string(i) + "] (" + entry.name + ")";
-    try {
-      addFilter(makeFilterStage<PointT>(entry.type, entry.name, entry.parameters));
-    }
-    catch (const ConfigError& e) {
-      throw ConfigError(configMessage(config.source, key, e.what()));
-    }
-    catch (const ParameterError& e) {
-      throw ConfigError(configMessage(config.source, key, e.what()));
-    }
-  }
+  for (const auto& stage : makeFilterStages<PointT>(config.filters, config.source))
+    addFilter(stage);
   try {
     setAlignment(config.alignment);
   }
