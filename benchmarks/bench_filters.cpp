@@ -1,5 +1,6 @@
-// Filter stages at 1k to 1M points: mesh sampling, virtual scanning, voxel grid, outlier removal and
-// the alignments.
+// Filter stages at 1k to 1M points: mesh sampling, virtual scanning, voxel grid, the outlier
+// removals (PCL's statistical one and our voxel-neighbour one, also both on the same voxelised
+// clouds, as the pipeline runs them) and the alignments.
 #include <pcl_grasp/filters/filter_stages.h>
 #include <pcl_grasp/filters/mesh_sampler.h>
 #include <pcl_grasp/filters/principal_axes_alignment.h>
@@ -166,6 +167,59 @@ BM_OutlierRemoval(benchmark::State& state)
 }
 BENCHMARK(BM_OutlierRemoval)->Apply(sizesTo100k);
 BENCHMARK(BM_OutlierRemoval)->Apply(oneCallAt1M);
+
+void
+BM_VoxelNeighbourOutlierRemoval(benchmark::State& state)
+{
+  runStage(state, pcl_grasp::makeVoxelNeighbourOutlierRemovalStage<pcl::PointXYZ>({0.003f, 5}));
+}
+BENCHMARK(BM_VoxelNeighbourOutlierRemoval)->Apply(sizes);
+
+/** The mug sample after the pipeline's 3 mm voxel grid (cached): what an outlier stage after it
+ * sees. */
+const Cloud::ConstPtr&
+voxelisedMugCloud(std::int64_t n)
+{
+  static std::map<std::int64_t, Cloud::ConstPtr> cache;
+  auto& cloud = cache[n];
+  if (!cloud) {
+    auto voxelised = std::make_shared<Cloud>();
+    pcl_grasp::makeVoxelGridStage<pcl::PointXYZ>({0.003f, 1})->apply(mugCloud(n), *voxelised);
+    cloud = voxelised;
+  }
+  return cloud;
+}
+
+/** Both outlier stages on the same voxelised clouds (items: the input points before the voxel
+ * grid, as in the pipeline's benchmark). */
+void
+runAfterVoxelGrid(benchmark::State& state, const pcl_grasp::FilterStage<pcl::PointXYZ>::Ptr& stage)
+{
+  const auto& input = voxelisedMugCloud(state.range(0));
+  Cloud output;
+  for (auto _ : state) {
+    stage->apply(input, output);
+    benchmark::DoNotOptimize(output.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.counters["in_points"] = static_cast<double>(input->size());
+  state.counters["out_points"] = static_cast<double>(output.size());
+}
+
+void
+BM_AfterVoxelGrid_OutlierRemoval(benchmark::State& state)
+{
+  runAfterVoxelGrid(state, pcl_grasp::makeOutlierRemovalStage<pcl::PointXYZ>({20, 2.0}));
+}
+BENCHMARK(BM_AfterVoxelGrid_OutlierRemoval)->Apply(sizesTo100k);
+
+void
+BM_AfterVoxelGrid_VoxelNeighbourOutlierRemoval(benchmark::State& state)
+{
+  runAfterVoxelGrid(
+      state, pcl_grasp::makeVoxelNeighbourOutlierRemovalStage<pcl::PointXYZ>({0.003f, 5}));
+}
+BENCHMARK(BM_AfterVoxelGrid_VoxelNeighbourOutlierRemoval)->Apply(sizes);
 
 void
 BM_CropBox(benchmark::State& state)

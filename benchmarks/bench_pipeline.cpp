@@ -2,10 +2,12 @@
 // bowl, and on the same clouds in the same run the peers a PCL user would call instead: ESF alone,
 // and VFH with its normal estimation.
 //
-// Two configurations, both the shipped bundle (models/default) with its pipeline.yaml:
-// - "target": the issue's configuration, voxel grid 3 mm, upright alignment, signature "ours",
-//   the bundle's classifier, the grasp plan; i.e. pipeline.yaml without its outlier-removal stage;
-// - "default": pipeline.yaml as shipped (the outlier removal after the voxel grid).
+// Three configurations, all the shipped bundle (models/default) with its pipeline.yaml:
+// - "shipped": pipeline.yaml as shipped (voxel grid 3 mm, voxel-neighbour outlier removal, upright
+//   alignment, signature "ours", the bundle's classifier, the grasp plan);
+// - "sor": the same with pcl::StatisticalOutlierRemoval (mean_k 20, 2 sd; the shipped outlier
+//   stage until issue 18) in place of the voxel-neighbour one, on the same clouds;
+// - "no_outliers": the same without an outlier stage.
 //
 // Names: BM_Pipeline/<config>/<object>/<points>, BM_PclEsf/<object>/<points>,
 // BM_PclVfhWithNormals/<object>/<points>.
@@ -21,6 +23,8 @@
 #include <pcl/features/esf.h>
 #include <pcl/point_types.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include "bench_support.h"
 
 #include <benchmark/benchmark.h>
@@ -30,6 +34,7 @@
 #include <exception>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -48,35 +53,55 @@ constexpr std::int64_t kMaxVfhSize = 10000;
 
 using pcl_grasp_bench::sampledObjects;
 
-/** models/default/pipeline.yaml, with or without its outlier-removal stage. */
+const std::vector<std::string> kConfigs = {"shipped", "sor", "no_outliers"};
+
+/** models/default/pipeline.yaml as shipped, or with its outlier stage replaced or left out (see
+ * the top of this file). */
 pcl_grasp::PipelineConfig
-pipelineConfig(bool with_outlier_removal)
+pipelineConfig(const std::string& name)
 {
   pcl_grasp::PipelineConfig config = pcl_grasp::loadPipelineConfig(pcl_grasp::defaultConfigPath());
-  if (!with_outlier_removal)
-    config.filters.erase(std::remove_if(config.filters.begin(), config.filters.end(),
-                                        [](const pcl_grasp::FilterStageConfig& stage) {
-                                          return stage.type == "outlier_removal";
-                                        }),
-                         config.filters.end());
+  if (name == "shipped")
+    return config;
+  auto& filters = config.filters;
+  const auto outliers =
+      std::find_if(filters.begin(), filters.end(), [](const pcl_grasp::FilterStageConfig& stage) {
+        return stage.type == "voxel_neighbour_outlier_removal";
+      });
+  if (outliers == filters.end())
+    throw std::runtime_error("pipeline.yaml has no voxel_neighbour_outlier_removal stage");
+  if (name == "no_outliers") {
+    filters.erase(outliers);
+    return config;
+  }
+  outliers->type = outliers->name = "outlier_removal";
+  outliers->parameters = YAML::Load("{mean_k: 20, stddev_multiplier: 2.0}");
   return config;
 }
 
 /** One Pipeline per configuration, built once (the bundle is loaded outside the timed loop). */
 pcl_grasp::Pipeline<pcl::PointXYZ>&
-pipeline(bool with_outlier_removal)
+pipeline(const std::string& config)
 {
-  static std::map<bool, std::unique_ptr<pcl_grasp::Pipeline<pcl::PointXYZ>>> cache;
-  auto& p = cache[with_outlier_removal];
+  static std::map<std::string, std::unique_ptr<pcl_grasp::Pipeline<pcl::PointXYZ>>> cache;
+  auto& p = cache[config];
   if (!p)
-    p = std::make_unique<pcl_grasp::Pipeline<pcl::PointXYZ>>(pipelineConfig(with_outlier_removal));
+    p = std::make_unique<pcl_grasp::Pipeline<pcl::PointXYZ>>(pipelineConfig(config));
   return *p;
 }
 
 void
-BM_Pipeline(benchmark::State& state, bool with_outlier_removal, const std::string& kind)
+BM_Pipeline(benchmark::State& state, const std::string& config, const std::string& kind)
 {
-  auto& p = pipeline(with_outlier_removal);
+  pcl_grasp::Pipeline<pcl::PointXYZ>* built = nullptr;
+  try {
+    built = &pipeline(config);
+  }
+  catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  auto& p = *built;
   const auto inputs = sampledObjects(kind, state.range(0));
   pcl_grasp::PipelineResult result;
   try {
@@ -148,13 +173,10 @@ void
 registerBenchmarks()
 {
   for (const auto& kind : kObjects) {
-    for (const auto& [config, with_outlier_removal] :
-         std::vector<std::pair<std::string, bool>>{{"target", false}, {"default", true}}) {
+    for (const auto& config : kConfigs) {
       auto* b = benchmark::RegisterBenchmark(
           ("BM_Pipeline/" + config + "/" + kind).c_str(),
-          [with_outlier_removal = with_outlier_removal, kind](benchmark::State& state) {
-            BM_Pipeline(state, with_outlier_removal, kind);
-          });
+          [config, kind](benchmark::State& state) { BM_Pipeline(state, config, kind); });
       for (const auto n : kSizes)
         b->Arg(n);
       b->Unit(benchmark::kMillisecond);

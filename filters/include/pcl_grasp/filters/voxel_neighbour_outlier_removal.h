@@ -1,10 +1,11 @@
 #pragma once
 
+#include <pcl_grasp/filters/impl/cell_count_table.hpp>
+
 #include <pcl/filters/filter_indices.h>
 
 #include <cstdint>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 namespace pcl_grasp
@@ -29,7 +30,7 @@ struct VoxelNeighbourOutlierRemovalParameters
  * block of cells around its cell holds at least min_block_points points. It does the job of
  * pcl::StatisticalOutlierRemoval on a segmented object (flying pixels at depth edges and isolated
  * specks go, thin real structure such as a 5 mm handle tube stays) at a fraction of its cost: one
- * hash insert and 27 look-ups per point instead of a k-d tree's k-nearest-neighbour search.
+ * few look-ups per point in an open-addressing hash table instead of a k-d tree's k-nearest-neighbour search.
  *
  * The usual pcl::FilterIndices behaviour: only the points selected by setIndices are counted and
  * can be kept; setNegative keeps the removed points instead; getRemovedIndices (with
@@ -74,12 +75,12 @@ private:
   /** Fills keys_: the cell key of each selected point, kNoCell for a non-finite one. */
   void computeCellKeys();
 
-  static constexpr std::uint64_t kNoCell = ~std::uint64_t(0);
+  static constexpr std::uint64_t kNoCell = detail::CellCountTable::kEmpty;
 
   Parameters parameters_;
   // Scratch kept between calls: a filter reused for a stream of clouds allocates little here.
   std::vector<std::uint64_t> keys_;
-  std::unordered_map<std::uint64_t, std::uint32_t> cell_points_;
+  detail::CellCountTable row_points_;
 };
 
 }  // namespace pcl_grasp

@@ -95,32 +95,34 @@ VoxelNeighbourOutlierRemoval<PointT>::applyFilter(pcl::Indices& indices)
   this->removed_indices_->clear();
   computeCellKeys();
 
-  cell_points_.clear();
-  cell_points_.reserve(keys_.size());
+  // The table holds, for every cell, the points of the row of 3 cells along x centred on it
+  // (each point is added to its own cell and its two x neighbours), so that a block's count is
+  // the sum of 9 rows: 3 inserts and 9 look-ups per point instead of 1 and 27.
+  const std::uint64_t x_step = 1;
+  row_points_.reset(3 * keys_.size());
   for (const auto key : keys_)
-    if (key != kNoCell)
-      ++cell_points_[key];
+    if (key != kNoCell) {
+      row_points_.add(key - x_step);
+      row_points_.add(key);
+      row_points_.add(key + x_step);
+    }
 
-  // Key offsets from a block's lowest corner (one cell below the centre on every axis) to its
-  // 27 cells; cell numbers are >= 1, so the corner never underflows.
-  std::array<std::uint64_t, 27> offsets;
+  // Key offsets from the block's lowest row (one cell below the centre in y and z) to its 9 rows;
+  // cell numbers are >= 1, so that row's key never underflows.
+  std::array<std::uint64_t, 9> row_offsets;
   std::size_t n = 0;
   for (std::uint64_t dz = 0; dz < 3; ++dz)
     for (std::uint64_t dy = 0; dy < 3; ++dy)
-      for (std::uint64_t dx = 0; dx < 3; ++dx)
-        offsets[n++] = dx | (dy << kAxisBits) | (dz << (2 * kAxisBits));
-  const std::uint64_t centre = offsets[13];
+      row_offsets[n++] = (dy << kAxisBits) | (dz << (2 * kAxisBits));
+  const std::uint64_t centre = row_offsets[4];
 
   indices.reserve(keys_.size());
   for (std::size_t s = 0; s < keys_.size(); ++s) {
     bool keep = false;
     if (keys_[s] != kNoCell) {
       std::uint32_t block_points = 0;
-      for (const auto offset : offsets) {
-        const auto found = cell_points_.find(keys_[s] - centre + offset);
-        if (found != cell_points_.end())
-          block_points += found->second;
-      }
+      for (const auto offset : row_offsets)
+        block_points += row_points_.count(keys_[s] - centre + offset);
       // Non-finite points go in either mode.
       keep = (block_points >= parameters_.min_block_points) != this->negative_;
     }
