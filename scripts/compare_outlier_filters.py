@@ -11,8 +11,8 @@ removes too, the handle value (pcl_grasp_features, entry 'handle' of the signatu
 whose manifest note names a tea canister, and how many classes pcl_grasp_classify gives differently
 when the shipped pipeline.yaml's filters are voxel grid + SOR or voxel grid + ours.
 
-  scripts/compare_outlier_filters.py --build-dir build --min 4 5 6 \\
-      /work/shared/datasets/real_segments /work/shared/datasets/real_views
+  scripts/compare_outlier_filters.py --build-dir build \\
+      /work/shared/datasets/real_segments /work/shared/datasets/real_views --min 4 5 6
 """
 import argparse
 import csv

@@ -9,11 +9,13 @@ filters:
   - type: voxel_grid
     leaf_size_m: 0.003
     min_points_per_voxel: 1
-  # Drop flying pixels at depth edges: a point whose mean distance to its 20 nearest neighbours
-  # is more than 2 standard deviations above the cloud's mean is removed.
-  - type: outlier_removal
-    mean_k: 20
-    stddev_multiplier: 2.0
+  # Drop flying pixels at depth edges and isolated specks: a point is removed when the 3x3x3
+  # cells of the voxel grid around its own hold fewer than min_block_points points (a surface
+  # fills about 9 of them, a 5 mm handle tube 4 to 6, a streak of flying pixels 2 or 3).
+  # MIN_BLOCK_COMMENT
+  - type: voxel_neighbour_outlier_removal
+    cell_size_m: 0.003
+    min_block_points: 5
 
 # What the bundle was trained with (alignForSignature): stood upright on +Z, centred, with the
 # principal horizontal axis along +X.
@@ -74,9 +76,9 @@ scene:
     tolerance_m: 0.003
     min_points: 3
   # For a frame's objects these keys replace the file's own. No outlier removal: on the 38 real
-  # Kinect segments it changes no class and costs 28 of the 34 ms per object (the clustering
-  # already leaves out what stands apart); no Hough fallback for a mug whose handle is not
-  # visible (46 ms a call).
+  # Kinect segments StatisticalOutlierRemoval changed no class and cost 28 of the 34 ms per object
+  # (the clustering already leaves out what stands apart); no Hough fallback for a mug whose
+  # handle is not visible (46 ms a call).
   pipeline:
     filters:
       - type: voxel_grid

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -130,6 +131,37 @@ TEST_F(TinyDataset, TrainWritesABundleAndPrintsTheCvAccuracy)
   EXPECT_NE(output.find("12 objects (bottle 4, mug 4, plate 4)"), std::string::npos) << output;
   EXPECT_EQ(output.find("warning"), std::string::npos) << output;
   EXPECT_NE(readFile(bundle + "/metadata.yaml").find("cv_accuracy"), std::string::npos);
+}
+
+TEST_F(TinyDataset, TrainFiltersRunsAPipelineFilesFiltersOnEveryView)
+{
+  // The same voxel grid given as a pipeline file's filters: list and as --voxel-leaf trains the
+  // same model; the metadata says which was used.
+  const std::string config = dir_.file("filters.yaml");
+  {
+    std::ofstream out(config);
+    out << "filters:\n  - {type: voxel_grid, leaf_size_m: 0.004}\n";
+  }
+  const std::string common = "--manifest " + quoted(manifest_path()) +
+                             " --points 1000 --partial-views 1 --folds 2 -q -o ";
+  std::string output;
+  ASSERT_EQ(run("pcl_grasp_train", common + quoted(dir_.file("a")) + " --voxel-leaf 0.004", output),
+            0)
+      << output;
+  ASSERT_EQ(run("pcl_grasp_train", common + quoted(dir_.file("b")) + " --filters " + quoted(config),
+                output),
+            0)
+      << output;
+  EXPECT_EQ(readFile(dir_.file("a") + "/mug.svm"), readFile(dir_.file("b") + "/mug.svm"));
+  EXPECT_NE(readFile(dir_.file("b") + "/metadata.yaml").find("filters=" + config + " (voxel_grid)"),
+            std::string::npos)
+      << readFile(dir_.file("b") + "/metadata.yaml");
+
+  EXPECT_EQ(run("pcl_grasp_train", common + quoted(dir_.file("c")) + " --filters " +
+                                       quoted(dir_.file("missing.yaml")),
+                output),
+            1);
+  EXPECT_NE(output.find("missing.yaml"), std::string::npos) << output;
 }
 
 TEST_F(TinyDataset, TrainWithoutOutputFails)

@@ -277,6 +277,11 @@ TEST(PipelineConfig, ShippedDefaultConfigParses)
   EXPECT_EQ(config.signature, "ours");
   ASSERT_EQ(config.filters.size(), 2u);
   EXPECT_EQ(config.filters[0].type, "voxel_grid");
-  EXPECT_EQ(config.filters[1].type, "outlier_removal");
+  // The voxel-neighbour outlier removal on the voxel grid's own cells (issue 18: StatisticalOutlier
+  // Removal was 22-27 of the 24-35 ms per real segment).
+  EXPECT_EQ(config.filters[1].type, "voxel_neighbour_outlier_removal");
+  EXPECT_EQ(config.filters[1].parameters["cell_size_m"].as<double>(),
+            config.filters[0].parameters["leaf_size_m"].as<double>());
+  EXPECT_GE(config.filters[1].parameters["min_block_points"].as<int>(), 2);
   EXPECT_EQ(config.model_folder, std::string(PCL_GRASP_SOURCE_DIR) + "/models/default");
 }
