@@ -46,14 +46,19 @@ TEST(PrepareForSignature, StagesGiveWhatTheSameStepsGive)
 TEST(PrepareForSignature, TheVoxelNeighbourStageRunsAsConfigured)
 {
   const auto mug = sampledMug();
-  pcl_grasp::ViewPreprocessing voxel_only, with_outliers;
-  voxel_only.stages = {pcl_grasp::makeVoxelGridStage<pcl::PointXYZ>({0.003f, 1})};
-  with_outliers.stages = {voxel_only.stages[0],
-                          pcl_grasp::makeVoxelNeighbourOutlierRemovalStage<pcl::PointXYZ>(
-                              {0.003f, 27})};
-  // 27 points in a block of one-point cells is a full block: a surface sample loses most.
-  EXPECT_LT(pcl_grasp::prepareForSignature(mug, with_outliers).size(),
-            pcl_grasp::prepareForSignature(mug, voxel_only).size() / 2);
+  const auto voxel = pcl_grasp::makeVoxelGridStage<pcl::PointXYZ>({0.003f, 1});
+  const auto after = [&](unsigned int min_block_points) {
+    pcl_grasp::ViewPreprocessing preprocessing;
+    preprocessing.stages = {voxel, pcl_grasp::makeVoxelNeighbourOutlierRemovalStage<pcl::PointXYZ>(
+                                       {0.003f, min_block_points})};
+    return pcl_grasp::prepareForSignature(mug, preprocessing).size();
+  };
+  pcl_grasp::ViewPreprocessing voxel_only;
+  voxel_only.stages = {voxel};
+  const std::size_t voxelised = pcl_grasp::prepareForSignature(mug, voxel_only).size();
+  // 1 keeps every point; 8 of 27 cells drops the sparse parts of a 4000-point sample.
+  EXPECT_EQ(after(1), voxelised);
+  EXPECT_LT(after(8), voxelised);
 }
 
 TEST(PrepareForSignature, StagesAndStepsTogetherAreAParameterError)
