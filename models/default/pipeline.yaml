@@ -10,9 +10,14 @@ filters:
     leaf_size_m: 0.003
     min_points_per_voxel: 1
   # Drop flying pixels at depth edges and isolated specks: a point is removed when the 3x3x3
-  # cells of the voxel grid around its own hold fewer than min_block_points points (a surface
-  # fills about 9 of them, a 5 mm handle tube 4 to 6, a streak of flying pixels 2 or 3).
-  # MIN_BLOCK_COMMENT
+  # cells of the voxel grid around its own hold fewer than min_block_points points (a flat
+  # surface fills at least 9 of them, a straight line of cells 3 to 7, a lone speck 1).
+  # 5 (scripts/compare_outlier_filters.py): on the 38 real Kinect segments after the voxel grid it
+  # removes 0.5% of the points, 6 and 7 remove 1.3% and 2.9% (StatisticalOutlierRemoval, mean_k
+  # 20 and 2 sd, removed 3.8%, of which 12% are among the 0.5%), at 0.6 instead of 21 ms of CPU
+  # per 10k-point view (bench_filters), with the same classes as StatisticalOutlierRemoval but
+  # for two mugs whose handle is hidden (mug here, bottle with it). The shipped .svm files were
+  # trained with StatisticalOutlierRemoval; retrain with --filters models/default/pipeline.yaml.
   - type: voxel_neighbour_outlier_removal
     cell_size_m: 0.003
     min_block_points: 5

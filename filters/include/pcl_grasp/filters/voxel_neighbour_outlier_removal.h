@@ -20,8 +20,8 @@ struct VoxelNeighbourOutlierRemovalParameters
   float cell_size_m = 0.003f;
   /** A point is kept when the 3 x 3 x 3 cells centred on its own cell hold at least this many
    * points, the point itself included; >= 1 (1 keeps every finite point). After a voxel grid of the
-   * same size a surface fills about 9 of the 27 cells, a thin tube seen from one side 4 to 6, a
-   * flying pixel's streak along a line of sight 2 or 3. */
+   * same size a cell holds one point: a flat surface through the block fills at least 9 of its 27
+   * cells, a straight line of cells 3 (along an axis) to 7 (diagonal), a lone speck 1. */
   unsigned int min_block_points = 5;
 };
 
