@@ -16,7 +16,9 @@ filters:
   # removes 0.5% of the points, 6 and 7 remove 1.3% and 2.9% (StatisticalOutlierRemoval, mean_k
   # 20 and 2 sd, removed 3.8%, of which 12% are among the 0.5%), at 0.6 instead of 21 ms of CPU
   # per 10k-point view (bench_filters), with the same classes as StatisticalOutlierRemoval but
-  # for two mugs whose handle is hidden (mug here, bottle with it). The shipped .svm files were
+  # for two mugs whose handle is hidden (mug here, bottle with it). On the 255 real PrimeSense
+  # views: 0.9% removed (SOR 4.1%), 26 classes differ, 8 coffee-mug views become mug and 6 stop
+  # being mug. The shipped .svm files were
   # trained with StatisticalOutlierRemoval; retrain with --filters models/default/pipeline.yaml.
   - type: voxel_neighbour_outlier_removal
     cell_size_m: 0.003
