@@ -9,11 +9,20 @@ filters:
   - type: voxel_grid
     leaf_size_m: 0.003
     min_points_per_voxel: 1
-  # Drop flying pixels at depth edges: a point whose mean distance to its 20 nearest neighbours
-  # is more than 2 standard deviations above the cloud's mean is removed.
-  - type: outlier_removal
-    mean_k: 20
-    stddev_multiplier: 2.0
+  # Drop flying pixels at depth edges and isolated specks: a point is removed when the 3x3x3
+  # cells of the voxel grid around its own hold fewer than min_block_points points (a flat
+  # surface fills at least 9 of them, a straight line of cells 3 to 7, a lone speck 1).
+  # 5 (scripts/compare_outlier_filters.py): on the 38 real Kinect segments after the voxel grid it
+  # removes 0.5% of the points, 6 and 7 remove 1.3% and 2.9% (StatisticalOutlierRemoval, mean_k
+  # 20 and 2 sd, removed 3.8%, of which 12% are among the 0.5%), at 0.6 instead of 21 ms of CPU
+  # per 10k-point view (bench_filters), with the same classes as StatisticalOutlierRemoval but
+  # for two mugs whose handle is hidden (mug here, bottle with it). On the 255 real PrimeSense
+  # views: 0.9% removed (SOR 4.1%), 26 classes differ, 8 coffee-mug views become mug and 6 stop
+  # being mug. The shipped .svm files were
+  # trained with StatisticalOutlierRemoval; retrain with --filters models/default/pipeline.yaml.
+  - type: voxel_neighbour_outlier_removal
+    cell_size_m: 0.003
+    min_block_points: 5
 
 # What the bundle was trained with (alignForSignature): stood upright on +Z, centred, with the
 # principal horizontal axis along +X.
@@ -74,9 +83,9 @@ scene:
     tolerance_m: 0.003
     min_points: 3
   # For a frame's objects these keys replace the file's own. No outlier removal: on the 38 real
-  # Kinect segments it changes no class and costs 28 of the 34 ms per object (the clustering
-  # already leaves out what stands apart); no Hough fallback for a mug whose handle is not
-  # visible (46 ms a call).
+  # Kinect segments StatisticalOutlierRemoval changed no class and cost 28 of the 34 ms per object
+  # (the clustering already leaves out what stands apart); no Hough fallback for a mug whose
+  # handle is not visible (46 ms a call).
   pipeline:
     filters:
       - type: voxel_grid
