@@ -24,6 +24,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace po = boost::program_options;
@@ -194,7 +195,7 @@ main(int argc, char** argv)
 {
   return pcl_grasp_apps::runApp("pcl_grasp_eval", [&]() {
     std::string manifest_path, signatures_text, kernels_text, splits_text, views_text;
-    std::string json_path, markdown_path, real_segments_path;
+    std::string json_path, markdown_path, real_segments_path, test_renderer_name;
     ExperimentSpec base;
     ViewProtocolParameters view_parameters;
     ViewPreprocessing preprocessing;
@@ -239,6 +240,9 @@ main(int argc, char** argv)
         "real-segments", po::value(&real_segments_path),
         "also train on every object and test on these real Kinect segments (their manifest.tsv; "
         "--sensor-origin and --no-sensor-origin apply to their files)")(
+        "test-renderer", po::value(&test_renderer_name),
+        "test partial views made by this renderer alone (scanner or hpr); --renderers then makes "
+        "only the training views")(
         "json", po::value(&json_path), "write every result as JSON to this file")(
         "markdown,o", po::value(&markdown_path), "write the Markdown report here, not to stdout")(
         "quiet,q", po::bool_switch(&quiet), "no progress bars");
@@ -268,6 +272,8 @@ main(int argc, char** argv)
       view_kinds.push_back(parseViewProtocol(name));
     for (const auto& name : signature_names)
       makeSignatureEstimator(name);  // unknown names fail before the long work starts
+    if (!test_renderer_name.empty())
+      parseViewRenderer(test_renderer_name);
     std::vector<RealSegmentEntry> segments;
     if (!real_segments_path.empty())
       segments = readRealSegmentManifest(real_segments_path);
@@ -302,6 +308,14 @@ main(int argc, char** argv)
           [&](std::size_t d, std::size_t t) { bar.update("partial views", d, t); });
     for (const auto& failure : full_views.failures)
       std::cerr << "pcl_grasp_eval: warning: " << failure << '\n';
+    std::optional<DatasetViews> tested_partial_views;
+    if (!test_renderer_name.empty() && need_partial) {
+      ViewProtocolParameters test_parameters = view_parameters;
+      test_parameters.renderers = {parseViewRenderer(test_renderer_name)};
+      tested_partial_views = makeDatasetViews(
+          objects, ViewProtocol::partial, test_parameters,
+          [&](std::size_t d, std::size_t t) { bar.update("tested partial views", d, t); });
+    }
 
     std::vector<std::size_t> three_class_objects;
     std::vector<ManifestEntry> three_class_entries;
@@ -338,6 +352,9 @@ main(int argc, char** argv)
                                           preprocessing);
       else
         all.partial.entry_names = all.full.entry_names;
+      if (tested_partial_views)
+        all.tested_partial = computeFeatureTable(tested_partial_views->views, labels, names,
+                                                 *signature, preprocessing);
       signature_cost[signature_name] = {
           all.full.compute_microseconds + all.partial.compute_microseconds,
           all.full.rows.size() + all.partial.rows.size()};
@@ -356,6 +373,11 @@ main(int argc, char** argv)
                                     std::make_pair(&all.partial, &three.partial)}) {
         *target = source->subset(three_class_objects);
         for (auto& o : target->object)
+          o = renumber.at(o);
+      }
+      if (all.tested_partial) {
+        three.tested_partial = all.tested_partial->subset(three_class_objects);
+        for (auto& o : three.tested_partial->object)
           o = renumber.at(o);
       }
 
@@ -477,8 +499,15 @@ main(int argc, char** argv)
       first = false;
     }
     md << "). Full views: " << view_parameters.full_points << " surface points; partial views: "
-       << view_parameters.partial_views << " per object (virtual Kinect, depth noise), "
-       << partial_views.skipped_views << " skipped. "
+       << view_parameters.partial_views << " per object (renderers "
+       << toString(view_parameters.renderers) << ", depth noise x[" << view_parameters.min_noise_scale
+       << ", " << view_parameters.max_noise_scale << "]), " << partial_views.skipped_views
+       << " skipped"
+       << (tested_partial_views ? "; tested partial views by " + test_renderer_name + " only, " +
+                                      std::to_string(tested_partial_views->skipped_views) +
+                                      " skipped"
+                                : std::string())
+       << ". "
        << (synthetic.empty() ? std::string()
                              : std::to_string(synthetic.size()) +
                                    " generated objects added to every training side. ") << base.folds << "-fold CV and holdout "
@@ -555,7 +584,12 @@ main(int argc, char** argv)
     if (!json_path.empty()) {
       std::ofstream out(json_path);
       out << "{\"manifest\":" << jsonString(manifest_path) << ",\"objects\":" << objects.size()
-          << ",\"seconds\":" << jsonNumber(seconds) << ",\"results\":[";
+          << ",\"seconds\":" << jsonNumber(seconds)
+          << ",\"renderers\":" << jsonString(toString(view_parameters.renderers))
+          << ",\"test_renderer\":"
+          << jsonString(test_renderer_name.empty() ? toString(view_parameters.renderers)
+                                                   : test_renderer_name)
+          << ",\"results\":[";
       for (std::size_t i = 0; i < rows.size(); ++i)
         out << (i ? ",\n" : "\n")
             << resultJson(rows[i], rows[i].objects == "3 classes" ? three_class_entries : objects);

@@ -1,6 +1,8 @@
 // Filter stages at 1k to 1M points: mesh sampling, virtual scanning, voxel grid, outlier removal and
 // the alignments.
 #include <pcl_grasp/filters/filter_stages.h>
+#include <pcl_grasp/filters/hidden_point_removal.h>
+#include <pcl_grasp/filters/hidden_point_removal_scanner.h>
 #include <pcl_grasp/filters/mesh_sampler.h>
 #include <pcl_grasp/filters/principal_axes_alignment.h>
 #include <pcl_grasp/filters/upright_alignment.h>
@@ -102,6 +104,56 @@ BM_VirtualScanner(benchmark::State& state)
   state.counters["points"] = static_cast<double>(cloud.size());
 }
 BENCHMARK(BM_VirtualScanner)->Apply(sizes);
+
+/** HiddenPointRemoval alone on a range(0)-point sample of the mug, seen from 0.9 m. */
+void
+BM_HiddenPointRemoval(benchmark::State& state)
+{
+  pcl_grasp::HiddenPointRemoval<pcl::PointXYZ> hpr;
+  hpr.setParameters({Eigen::Vector3f(0.5f, -0.6f, 0.45f), 100.0});
+  hpr.setInputCloud(mugCloud(state.range(0)));
+  pcl::Indices visible;
+  for (auto _ : state) {
+    hpr.filter(visible);
+    benchmark::DoNotOptimize(visible.data());
+  }
+  state.counters["visible"] = static_cast<double>(visible.size());
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_HiddenPointRemoval)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Unit(benchmark::kMillisecond);
+
+/** One partial view as makeViews' hpr renderer makes it (sample, HPR, noise) of the mug with a
+ * range(0)-point dense sample; 20000 is the protocol's default. */
+void
+BM_HiddenPointRemovalScanner(benchmark::State& state)
+{
+  pcl_grasp::VirtualScanner::Parameters camera;
+  pcl_grasp::VirtualScanner::lookAtSpherical(camera, {0.f, 0.f, 0.05f}, 0.3f, 0.5f, 0.9f);
+  pcl_grasp::HiddenPointRemovalScanner scanner;
+  pcl_grasp::HiddenPointRemovalScanner::Parameters p;
+  p.eye = camera.eye;
+  p.target = camera.target;
+  p.up = camera.up;
+  p.sample_points = static_cast<std::size_t>(state.range(0));
+  p.noise.lateral_sigma_px = 0.5f;
+  p.noise.disparity_step_px = 0.125f;
+  scanner.setInputMesh(mugMesh());
+  scanner.setParameters(p);
+  Cloud cloud;
+  for (auto _ : state) {
+    scanner.scan(cloud);
+    benchmark::DoNotOptimize(cloud.data());
+  }
+  state.counters["points"] = static_cast<double>(cloud.size());
+}
+BENCHMARK(BM_HiddenPointRemovalScanner)
+    ->Arg(5000)
+    ->Arg(20000)
+    ->Arg(50000)
+    ->Unit(benchmark::kMillisecond);
 
 void
 runStage(benchmark::State& state, const pcl_grasp::FilterStage<pcl::PointXYZ>::Ptr& stage)

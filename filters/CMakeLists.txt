@@ -1,9 +1,13 @@
-# pcl_grasp::filters: mesh sampling, the virtual scanner, upright and principal-axes alignment, and
-# the pipeline's filter stages around PCL's CropBox, VoxelGrid and StatisticalOutlierRemoval.
+# pcl_grasp::filters: mesh sampling, the virtual scanner, hidden-point removal (and a scanner made
+# of it, with Kinect-like noise), upright and principal-axes alignment, and the pipeline's filter
+# stages around PCL's CropBox, VoxelGrid and StatisticalOutlierRemoval.
 pcl_grasp_add_module(filters
   SOURCES
     src/alignment_stage.cpp
     src/filter_stages.cpp
+    src/hidden_point_removal.cpp
+    src/hidden_point_removal_scanner.cpp
+    src/kinect_depth_noise.cpp
     src/mesh_sampler.cpp
     src/outlier_removal_stage.cpp
     src/pcl_filter_stage.cpp

@@ -21,6 +21,18 @@ addViewOptions(boost::program_options::options_description& options,
       "partial-views", po::value(&views.partial_views)->default_value(views.partial_views),
       "partial views per object")(
       "view-seed", po::value(&views.seed)->default_value(views.seed), "seed of the views")(
+      "renderers",
+      po::value<std::string>()
+          ->default_value(pcl_grasp::toString(views.renderers))
+          ->notifier([&views](const std::string& names) {
+            views.renderers = pcl_grasp::parseViewRenderers(names);
+          }),
+      "renderers of the partial views, taken in turn: scanner (VirtualScanner), hpr "
+      "(hidden-point removal of a dense sample)")(
+      "noise-scale-min", po::value(&views.min_noise_scale)->default_value(views.min_noise_scale),
+      "smallest multiple of the Kinect axial noise sigma, drawn per partial view")(
+      "noise-scale-max", po::value(&views.max_noise_scale)->default_value(views.max_noise_scale),
+      "largest multiple of the Kinect axial noise sigma")(
       "voxel-leaf", po::value(&filters.voxel_leaf_m)->default_value(filters.voxel_leaf_m),
       "VoxelGrid leaf (m) applied to every view before the signature; 0: off (use the "
       "pipeline's filter settings)")(

@@ -114,7 +114,7 @@ runExperiment(const ExperimentData& data, const ExperimentSpec& spec,
   const FeatureTable* test_table = &data.full;
   if (spec.views == ViewProtocol::partial) {
     train_table.append(data.partial);
-    test_table = &data.partial;
+    test_table = data.tested_partial ? &*data.tested_partial : &data.partial;
   }
   std::vector<std::size_t> extra_objects;
   for (const FeatureTable* extra : {&data.extra_full, &data.extra_partial}) {

@@ -1,8 +1,11 @@
 #include <pcl_grasp/classifiers/object_views.h>
 #include <pcl_grasp/core/errors.h>
+#include <pcl_grasp/filters/hidden_point_removal_scanner.h>
 #include <pcl_grasp/filters/mesh_sampler.h>
 #include <pcl_grasp/filters/virtual_scanner.h>
 #include <pcl_grasp/io/mesh_loader.h>
+
+#include <boost/algorithm/string.hpp>
 
 #include <cmath>
 #include <memory>
@@ -97,8 +100,13 @@ partialViews(const TriangleMesh& mesh, const Eigen::Affine3f& placement,
   mesh.getBounds(min_pt, max_pt);
   const Eigen::Vector3f target(0.f, 0.f, 0.5f * (max_pt.z() - min_pt.z()));
 
+  std::uniform_real_distribution<double> noise_scale_dist(parameters.min_noise_scale,
+                                                          parameters.max_noise_scale);
+  const bool draw_noise_scale = parameters.min_noise_scale < parameters.max_noise_scale;
   VirtualScanner scanner;
+  HiddenPointRemovalScanner hpr_scanner;
   for (std::size_t v = 0; v < parameters.partial_views; ++v) {
+    const ViewRenderer renderer = parameters.renderers[v % parameters.renderers.size()];
     bool accepted = false;
     for (std::size_t attempt = 0; attempt <= parameters.max_redraws && !accepted; ++attempt) {
       ViewPose pose;
@@ -107,7 +115,9 @@ partialViews(const TriangleMesh& mesh, const Eigen::Affine3f& placement,
       pose.elevation_rad = elevation_dist(engine);
       pose.distance_m = distance_dist(engine);
       pose.attempts = attempt + 1;
+      pose.renderer = renderer;
       const std::uint32_t noise_seed = static_cast<std::uint32_t>(engine());
+      pose.noise_scale = draw_noise_scale ? noise_scale_dist(engine) : parameters.min_noise_scale;
 
       const Eigen::Affine3f object_pose =
           Eigen::AngleAxisf(static_cast<float>(pose.yaw_rad), Eigen::Vector3f::UnitZ()) *
@@ -116,13 +126,35 @@ partialViews(const TriangleMesh& mesh, const Eigen::Affine3f& placement,
       VirtualScanner::lookAtSpherical(p, target, static_cast<float>(pose.azimuth_rad),
                                       static_cast<float>(pose.elevation_rad),
                                       static_cast<float>(pose.distance_m));
-      p.add_noise = parameters.depth_noise;
-      p.seed = noise_seed;
-      p.organized = false;
-      scanner.setInputMesh(transformedCopy(mesh, object_pose));
-      scanner.setParameters(p);
       pcl::PointCloud<pcl::PointXYZ> cloud;
-      scanner.scan(cloud);
+      if (renderer == ViewRenderer::scanner) {
+        p.add_noise = parameters.depth_noise;
+        p.noise_scale = static_cast<float>(pose.noise_scale);
+        p.seed = noise_seed;
+        p.organized = false;
+        scanner.setInputMesh(transformedCopy(mesh, object_pose));
+        scanner.setParameters(p);
+        scanner.scan(cloud);
+      }
+      else {
+        HiddenPointRemovalScanner::Parameters h;
+        h.eye = p.eye;
+        h.target = p.target;
+        h.up = p.up;
+        h.min_depth_m = p.min_depth_m;
+        h.max_depth_m = p.max_depth_m;
+        h.sample_points = parameters.hpr_sample_points;
+        h.radius_factor = parameters.hpr_radius_factor;
+        h.add_noise = parameters.depth_noise;
+        h.noise.axial_scale = static_cast<float>(pose.noise_scale);
+        h.noise.lateral_sigma_px = static_cast<float>(parameters.hpr_lateral_sigma_px);
+        h.noise.disparity_step_px = static_cast<float>(parameters.hpr_disparity_step_px);
+        h.noise.focal_px = p.intrinsics.fx;
+        h.seed = noise_seed;
+        hpr_scanner.setInputMesh(transformedCopy(mesh, object_pose));
+        hpr_scanner.setParameters(h);
+        hpr_scanner.scan(cloud);
+      }
       if (cloud.size() < parameters.min_partial_points) {
         ++report.redraws;
         continue;
@@ -164,6 +196,45 @@ toString(ViewProtocol protocol)
   return protocol == ViewProtocol::full ? "full" : "partial";
 }
 
+const char*
+toString(ViewRenderer renderer)
+{
+  return renderer == ViewRenderer::scanner ? "scanner" : "hpr";
+}
+
+ViewRenderer
+parseViewRenderer(const std::string& name)
+{
+  if (name == "scanner")
+    return ViewRenderer::scanner;
+  if (name == "hpr")
+    return ViewRenderer::hpr;
+  throw ParameterError("view renderer '" + name + "' is unknown (valid: scanner, hpr)");
+}
+
+std::vector<ViewRenderer>
+parseViewRenderers(const std::string& names)
+{
+  std::vector<std::string> items;
+  boost::split(items, names, boost::is_any_of(","));
+  std::vector<ViewRenderer> renderers;
+  for (const auto& item : items)
+    if (!item.empty())
+      renderers.push_back(parseViewRenderer(boost::trim_copy(item)));
+  if (renderers.empty())
+    throw ParameterError("view renderers '" + names + "': the list is empty (valid: scanner, hpr)");
+  return renderers;
+}
+
+std::string
+toString(const std::vector<ViewRenderer>& renderers)
+{
+  std::string text;
+  for (const auto renderer : renderers)
+    text += (text.empty() ? "" : ",") + std::string(toString(renderer));
+  return text;
+}
+
 ViewProtocol
 parseViewProtocol(const std::string& name)
 {
@@ -195,6 +266,21 @@ validateViewProtocolParameters(const ViewProtocolParameters& p)
           "must be in [-90, 90]");
   require(p.max_elevation_deg >= p.min_elevation_deg && p.max_elevation_deg <= 90.0,
           "max_elevation_deg", "must be in [min_elevation_deg, 90]");
+  require(!p.renderers.empty(), "renderers", "must name at least one renderer");
+  require(std::isfinite(p.min_noise_scale) && p.min_noise_scale >= 0.0, "min_noise_scale",
+          "must be a finite number >= 0");
+  require(std::isfinite(p.max_noise_scale) && p.max_noise_scale >= p.min_noise_scale,
+          "max_noise_scale", "must be finite and >= min_noise_scale");
+  require(p.hpr_sample_points >= 4 && p.hpr_sample_points <= MeshSampler::kMaxPoints,
+          "hpr_sample_points",
+          "must be in [4, " + std::to_string(MeshSampler::kMaxPoints) + "] (got " +
+              std::to_string(p.hpr_sample_points) + ")");
+  require(std::isfinite(p.hpr_radius_factor) && p.hpr_radius_factor > 1.0, "hpr_radius_factor",
+          "must be a finite number > 1");
+  require(std::isfinite(p.hpr_lateral_sigma_px) && p.hpr_lateral_sigma_px >= 0.0,
+          "hpr_lateral_sigma_px", "must be a finite number >= 0");
+  require(std::isfinite(p.hpr_disparity_step_px) && p.hpr_disparity_step_px >= 0.0,
+          "hpr_disparity_step_px", "must be a finite number >= 0");
   require(p.max_redraws <= 100, "max_redraws",
           "must be in [0, 100] (got " + std::to_string(p.max_redraws) + ")");
 }

@@ -108,6 +108,8 @@ VirtualScanner::validateParameters() const
     throw ParameterError(who + ": up must not be parallel to the view direction (target - eye)");
   require(parameters_.min_depth_m >= 0.f && std::isfinite(parameters_.min_depth_m), "min_depth_m",
           "must be a finite number >= 0", parameters_.min_depth_m);
+  require(parameters_.noise_scale >= 0.f && std::isfinite(parameters_.noise_scale), "noise_scale",
+          "must be a finite number >= 0", parameters_.noise_scale);
   require(std::isfinite(parameters_.max_depth_m), "max_depth_m", "must be finite",
           parameters_.max_depth_m);
   if (!(parameters_.min_depth_m < parameters_.max_depth_m))
@@ -293,7 +295,7 @@ VirtualScanner::measure()
       continue;
     }
     if (parameters_.add_noise) {
-      z = static_cast<float>(z + noiseSigma(z) * gaussian());
+      z = static_cast<float>(z + parameters_.noise_scale * noiseSigma(z) * gaussian());
       // Only reachable with min_depth_m near 0, where the model does not apply anyway.
       if (!(z > 0.f)) {
         depth_image_[p] = nan;

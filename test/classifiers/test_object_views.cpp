@@ -290,3 +290,90 @@ TEST(ObjectViews, ProtocolNamesRoundTrip)
   EXPECT_EQ(pcl_grasp::parseViewProtocol("partial"), ViewProtocol::partial);
   EXPECT_THROW(pcl_grasp::parseViewProtocol("side"), pcl_grasp::ParameterError);
 }
+
+TEST(ObjectViewsPartial, RenderersTakeTurnsWithTheSameDraws)
+{
+  ViewProtocolParameters scanner_only, both;
+  scanner_only.depth_noise = both.depth_noise = false;
+  both.renderers = {pcl_grasp::ViewRenderer::scanner, pcl_grasp::ViewRenderer::hpr};
+  ViewReport a, b;
+  const auto scanner_views = pcl_grasp::makeViews(mug(), ViewProtocol::partial, scanner_only, 9, &a);
+  const auto mixed_views = pcl_grasp::makeViews(mug(), ViewProtocol::partial, both, 9, &b);
+  ASSERT_EQ(mixed_views.size(), 4u);
+  ASSERT_EQ(scanner_views.size(), 4u);
+  for (std::size_t v = 0; v < 4; ++v) {
+    EXPECT_EQ(b.poses[v].renderer,
+              v % 2 == 0 ? pcl_grasp::ViewRenderer::scanner : pcl_grasp::ViewRenderer::hpr);
+    EXPECT_EQ(a.poses[v].yaw_rad, b.poses[v].yaw_rad);
+    EXPECT_EQ(a.poses[v].azimuth_rad, b.poses[v].azimuth_rad);
+  }
+  EXPECT_TRUE(sameClouds({scanner_views[0]}, {mixed_views[0]}));
+  EXPECT_FALSE(sameClouds({scanner_views[1]}, {mixed_views[1]}));
+  // The HPR view, noiseless, lies on the mesh, in the same frame convention (camera on -X).
+  TriangleMesh placed = mug();
+  placed.transform(b.poses[1].mesh_to_view);
+  const auto& hpr_view = mixed_views[1];
+  EXPECT_LT(hpr_view.sensor_origin_.x(), 0.f);
+  EXPECT_NEAR(hpr_view.sensor_origin_.y(), 0.f, 1e-4);
+  const Eigen::Vector3f forward = hpr_view.sensor_orientation_ * Eigen::Vector3f::UnitZ();
+  EXPECT_GT(forward.x(), 0.f);
+  for (std::size_t i = 0; i < hpr_view.size(); i += 50) {
+    std::size_t t = 0;
+    EXPECT_LT(distanceToMesh(placed, hpr_view[i].getVector3fMap().cast<double>(), t), 2e-4);
+  }
+}
+
+TEST(ObjectViewsPartial, NoiseScaleIsDrawnPerViewInItsRange)
+{
+  ViewProtocolParameters p;
+  p.min_noise_scale = 0.5;
+  p.max_noise_scale = 3.0;
+  p.partial_views = 6;
+  ViewReport report, again;
+  const auto views = pcl_grasp::makeViews(mug(), ViewProtocol::partial, p, 5, &report);
+  EXPECT_TRUE(sameClouds(views, pcl_grasp::makeViews(mug(), ViewProtocol::partial, p, 5, &again)));
+  ASSERT_EQ(report.poses.size(), 6u);
+  double lowest = 10.0, highest = 0.0;
+  for (const auto& pose : report.poses) {
+    EXPECT_GE(pose.noise_scale, 0.5);
+    EXPECT_LE(pose.noise_scale, 3.0);
+    lowest = std::min(lowest, pose.noise_scale);
+    highest = std::max(highest, pose.noise_scale);
+  }
+  EXPECT_LT(lowest, highest);
+  // The default range [1, 1] draws nothing: the views are those of an explicit scale of 1.
+  ViewProtocolParameters fixed;
+  fixed.min_noise_scale = fixed.max_noise_scale = 1.0;
+  EXPECT_TRUE(sameClouds(pcl_grasp::makeViews(mug(), ViewProtocol::partial, {}, 5),
+                         pcl_grasp::makeViews(mug(), ViewProtocol::partial, fixed, 5)));
+}
+
+TEST(ObjectViews, RejectsBadRendererAndNoiseParameters)
+{
+  ViewProtocolParameters p;
+  p.renderers.clear();
+  EXPECT_THROW(pcl_grasp::validateViewProtocolParameters(p), pcl_grasp::ParameterError);
+  p = {};
+  p.min_noise_scale = 2.0;
+  p.max_noise_scale = 1.0;
+  EXPECT_THROW(pcl_grasp::validateViewProtocolParameters(p), pcl_grasp::ParameterError);
+  p = {};
+  p.min_noise_scale = -0.1;
+  EXPECT_THROW(pcl_grasp::validateViewProtocolParameters(p), pcl_grasp::ParameterError);
+  p = {};
+  p.hpr_radius_factor = 1.0;
+  EXPECT_THROW(pcl_grasp::validateViewProtocolParameters(p), pcl_grasp::ParameterError);
+  p = {};
+  p.hpr_sample_points = 3;
+  EXPECT_THROW(pcl_grasp::validateViewProtocolParameters(p), pcl_grasp::ParameterError);
+}
+
+TEST(ObjectViews, RendererNamesRoundTrip)
+{
+  const auto both = pcl_grasp::parseViewRenderers("scanner, hpr");
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[1], pcl_grasp::ViewRenderer::hpr);
+  EXPECT_EQ(pcl_grasp::toString(both), "scanner,hpr");
+  EXPECT_THROW(pcl_grasp::parseViewRenderers(","), pcl_grasp::ParameterError);
+  EXPECT_THROW(pcl_grasp::parseViewRenderer("raytracer"), pcl_grasp::ParameterError);
+}

@@ -296,6 +296,28 @@ TEST(VirtualScanner, NoiseOnAFlatFaceAtOneMetreHasTheKinectSigma)
   EXPECT_NEAR(mean, 0.0, 5.0 * expected / std::sqrt(static_cast<double>(n)));
 }
 
+TEST(VirtualScanner, NoiseScaleMultipliesEachPixelsDeviation)
+{
+  const auto box = pcl_grasp::synthetic::makeBox(0.6f, 0.6f, 0.6f);
+  auto p = frontView(1.3f, 0.3f);  // front face at depth 1 m
+  p.add_noise = true;
+  p.seed = 7;
+  VirtualScanner scanner;
+  scan<pcl::PointXYZ>(scanner, box, p);
+  const std::vector<float> unit = scanner.getDepthImage();
+  p.noise_scale = 2.5f;
+  scan<pcl::PointXYZ>(scanner, box, p);
+  const std::vector<float>& scaled = scanner.getDepthImage();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < unit.size(); ++i)
+    if (!std::isnan(unit[i])) {
+      // Same seed, same deviates: only their scale changes.
+      EXPECT_NEAR(scaled[i] - 1.0, 2.5 * (unit[i] - 1.0), 1e-6);
+      ++n;
+    }
+  EXPECT_GT(n, 90000u);
+}
+
 TEST(VirtualScanner, NoiseMovesPointsAlongTheirPixelRays)
 {
   const auto box = pcl_grasp::synthetic::makeBox(0.3f, 0.3f, 0.3f);
@@ -438,6 +460,7 @@ TEST(VirtualScanner, BadParametersNameTheirField)
       {"intrinsics.fx", [](auto& p) { p.intrinsics.fx = 0.f; }},
       {"intrinsics.fy", [](auto& p) { p.intrinsics.fy = -5.f; }},
       {"eye and target", [](auto& p) { p.target = p.eye; }},
+      {"noise_scale", [](auto& p) { p.noise_scale = -1.f; }},
       {"up", [](auto& p) { p.up = p.target - p.eye; }},
       {"up", [](auto& p) { p.up = Eigen::Vector3f::Zero(); }},
       {"min_depth_m", [](auto& p) { p.min_depth_m = p.max_depth_m; }},

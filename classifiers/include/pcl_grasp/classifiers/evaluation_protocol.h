@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,10 @@ struct ExperimentData
    * object indices are entries.size() and up. full and partial as above. */
   FeatureTable extra_full;
   FeatureTable extra_partial;
+  /** When set, the partial views tested instead of `partial` (which then only trains): rows of
+   * the same objects from another renderer, to measure a model on a simulator it was not trained
+   * on. */
+  std::optional<FeatureTable> tested_partial;
 };
 
 struct ExperimentResult

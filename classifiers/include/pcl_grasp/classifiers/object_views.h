@@ -31,6 +31,30 @@ toString(ViewProtocol protocol);
 ViewProtocol
 parseViewProtocol(const std::string& name);
 
+/** Which simulator makes a partial view.
+ * scanner: VirtualScanner (pixel ray casting of the mesh, axial noise).
+ * hpr: HiddenPointRemovalScanner (hidden-point removal of a dense surface sample, axial noise,
+ * lateral jitter, disparity quantisation). */
+enum class ViewRenderer
+{
+  scanner,
+  hpr
+};
+
+/** "scanner" or "hpr". */
+const char*
+toString(ViewRenderer renderer);
+/** Inverse of toString; throws ParameterError naming the valid values otherwise. */
+ViewRenderer
+parseViewRenderer(const std::string& name);
+/** A comma-separated list of renderer names ("scanner,hpr"); ParameterError for an empty list or
+ * an unknown name. */
+std::vector<ViewRenderer>
+parseViewRenderers(const std::string& names);
+/** "scanner,hpr" for {scanner, hpr}. */
+std::string
+toString(const std::vector<ViewRenderer>& renderers);
+
 struct ViewProtocolParameters
 {
   std::size_t full_points = 5000;    ///< points of a full view; in [1, MeshSampler::kMaxPoints]
@@ -40,6 +64,19 @@ struct ViewProtocolParameters
   double min_elevation_deg = 15.0;   ///< camera above the table plane, degrees; in [-90, 90]
   double max_elevation_deg = 60.0;   ///< degrees; in [min_elevation_deg, 90]
   bool depth_noise = true;           ///< Kinect axial noise (VirtualScanner::noiseSigma)
+  /** Renderers of the partial views: view v (0-based) is made by renderers[v % size], so a list of
+   * two alternates and the choice never depends on the random engine; not empty. */
+  std::vector<ViewRenderer> renderers = {ViewRenderer::scanner};
+  /** Each partial view's axial noise sigma is noiseSigma(z) times a scale drawn uniformly from
+   * [min_noise_scale, max_noise_scale] (both finite, 0 <= min <= max); drawn only when min < max,
+   * so that the default range [1, 1] leaves the views as they were without it. */
+  double min_noise_scale = 1.0;
+  double max_noise_scale = 1.0;
+  /** hpr: points of the dense surface sample; in [4, MeshSampler::kMaxPoints]. */
+  std::size_t hpr_sample_points = 20000;
+  double hpr_radius_factor = 100.0;     ///< hpr: flipping radius / farthest point; > 1
+  double hpr_lateral_sigma_px = 0.5;    ///< hpr: lateral jitter with depth noise, pixels; >= 0
+  double hpr_disparity_step_px = 0.125; ///< hpr: disparity quantisation with noise, pixels; >= 0
   /** A partial view with fewer points is drawn again from a new viewpoint, up to max_redraws
    * times, then skipped (and counted in ViewReport). */
   std::size_t min_partial_points = 200;
@@ -57,6 +94,8 @@ struct ViewPose
   double elevation_rad = 0.0;  ///< partial: camera elevation above the table
   double distance_m = 0.0;     ///< partial: camera to the centre of the object's bounds
   std::size_t attempts = 1;    ///< draws this view took (1 = no redraw)
+  ViewRenderer renderer = ViewRenderer::scanner;  ///< partial: the simulator that made it
+  double noise_scale = 1.0;    ///< partial: multiple of the axial noise sigma (with depth_noise)
 };
 
 /** What makeViews did. */
@@ -78,10 +117,13 @@ validateViewProtocolParameters(const ViewProtocolParameters& parameters);
  * The mesh (upright, +Z up, metres: see loadUprightMesh) is first stood on z = 0 with the centre of
  * its bounds on the Z axis, then turned by a random yaw about Z.
  * - full: one cloud of full_points points sampled by area (MeshSampler).
- * - partial: partial_views clouds from VirtualScanner, each with its own yaw, a camera at a random
- *   azimuth, elevation in [min_elevation_deg, max_elevation_deg] and distance in
+ * - partial: partial_views clouds from the renderers (VirtualScanner, HiddenPointRemovalScanner,
+ *   in turn), each with its own yaw, a camera at a random azimuth, elevation in
+ *   [min_elevation_deg, max_elevation_deg] and distance in
  *   [min_camera_distance_m, max_camera_distance_m], looking at the centre of the object's bounds,
- *   with depth noise if asked. The scanner gives world (table) coordinates; each view is then
+ *   with depth noise if asked (its scale drawn per view). Both renderers take the same draws, so
+ *   a view's pose depends on its position in the sequence, not on its renderer. The renderers give
+ *   world (table) coordinates; each view is then
  *   turned about Z so that +X points horizontally from the camera towards the cloud's centroid,
  *   as in the real segments (the camera at y = 0, x < 0). sensor_origin_ and sensor_orientation_
  *   hold the camera in that frame.

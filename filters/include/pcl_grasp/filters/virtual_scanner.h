@@ -73,6 +73,7 @@ public:
     float min_depth_m = 0.4f;  ///< nearest measurable depth (camera z), metres; >= 0
     float max_depth_m = 4.0f;  ///< farthest measurable depth, metres; > min_depth_m
     bool add_noise = false;    ///< add Kinect axial depth noise
+    float noise_scale = 1.f;   ///< multiplies noiseSigma when add_noise; finite, >= 0
     std::uint32_t seed = 0;    ///< seed of the noise engine (std::mt19937)
     /** true: a width x height cloud with NaN points for pixels without a measurement;
      * false: only the measured points, row-major pixel order, dense. */
