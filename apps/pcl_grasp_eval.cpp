@@ -241,8 +241,8 @@ main(int argc, char** argv)
         "also train on every object and test on these real Kinect segments (their manifest.tsv; "
         "--sensor-origin and --no-sensor-origin apply to their files)")(
         "test-renderer", po::value(&test_renderer_name),
-        "test partial views made by this renderer alone (scanner or hpr); --renderers then makes "
-        "only the training views")(
+        "test partial views made by this renderer alone (scanner or hpr), noise scale 1; "
+        "--renderers and --noise-scale-* then make only the training views")(
         "json", po::value(&json_path), "write every result as JSON to this file")(
         "markdown,o", po::value(&markdown_path), "write the Markdown report here, not to stdout")(
         "quiet,q", po::bool_switch(&quiet), "no progress bars");
@@ -312,6 +312,8 @@ main(int argc, char** argv)
     if (!test_renderer_name.empty() && need_partial) {
       ViewProtocolParameters test_parameters = view_parameters;
       test_parameters.renderers = {parseViewRenderer(test_renderer_name)};
+      // One fixed camera, as unseen data has: the training noise range does not apply.
+      test_parameters.min_noise_scale = test_parameters.max_noise_scale = 1.0;
       tested_partial_views = makeDatasetViews(
           objects, ViewProtocol::partial, test_parameters,
           [&](std::size_t d, std::size_t t) { bar.update("tested partial views", d, t); });

@@ -153,6 +153,9 @@ main(int argc, char** argv)
         {"full_points", std::to_string(view_parameters.full_points)},
         {"partial_views", std::to_string(view_parameters.partial_views)},
         {"view_seed", std::to_string(view_parameters.seed)},
+        {"renderers", toString(view_parameters.renderers)},
+        {"noise_scale", std::to_string(view_parameters.min_noise_scale) + "," +
+                            std::to_string(view_parameters.max_noise_scale)},
         {"skipped_views", std::to_string(skipped_views)},
         {"preprocessing", preprocessing.toString()},
         {"cv", std::to_string(folds) + "-fold stratified over dup groups, seed " +

@@ -188,6 +188,29 @@ TEST_F(TinyDataset, EvalWritesJsonAndMarkdown)
   EXPECT_NE(md.find("| 3 classes | cv | partial | ours | linear |"), std::string::npos) << md;
 }
 
+TEST_F(TinyDataset, EvalTestsTheViewsOfTheTestRenderer)
+{
+  const std::string json = dir_.file("results.json");
+  std::string output;
+  const int status = run("pcl_grasp_eval",
+                         "--manifest " + quoted(manifest_path()) +
+                             " --signatures ours --kernels linear --splits cv --folds 2 --views "
+                             "partial --points 1000 --partial-views 2 --no-grid -q --renderers "
+                             "scanner,hpr --noise-scale-min 0.5 --noise-scale-max 2 "
+                             "--test-renderer hpr --json " +
+                             quoted(json),
+                         output);
+  ASSERT_EQ(status, 0) << output;
+  boost::property_tree::ptree tree;
+  std::istringstream json_text(readFile(json));
+  ASSERT_NO_THROW(boost::property_tree::read_json(json_text, tree)) << readFile(json);
+  EXPECT_EQ(tree.get<std::string>("renderers"), "scanner,hpr");
+  EXPECT_EQ(tree.get<std::string>("test_renderer"), "hpr");
+  const auto& results = tree.get_child("results");
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_EQ(results.begin()->second.get<int>("test_rows"), 24);  // 12 objects x 2 HPR views
+}
+
 TEST_F(TinyDataset, EvalMissingManifestIsOneErrorLineNamingIt)
 {
   const std::string missing = dir_.file("no_such_manifest.tsv");
@@ -204,7 +227,8 @@ TEST_F(TinyDataset, EvalMissingManifestIsOneErrorLineNamingIt)
 TEST_F(TinyDataset, EvalUnknownNamesAreErrorsNamingThem)
 {
   for (const std::string option :
-       {"--signatures nosuchsig", "--kernels nosuchkernel", "--splits nosuchsplit"}) {
+       {"--signatures nosuchsig", "--kernels nosuchkernel", "--splits nosuchsplit",
+        "--renderers nosuchrenderer", "--test-renderer nosuchrenderer"}) {
     std::string output;
     const int status =
         run("pcl_grasp_eval", "--manifest " + quoted(manifest_path()) + " -q " + option, output);
