@@ -196,6 +196,26 @@ TEST(RunExperiment, PartialViewsTrainOnBothAndTestOnPartialRows)
   EXPECT_EQ(result.pooled.accuracy, 1.0);
 }
 
+TEST(RunExperiment, TestedPartialRowsAreTestedInsteadOfTrainingOnes)
+{
+  ExperimentData data = makeData();
+  // Tested rows from "another renderer": 5 per object, in yet other coordinates (1 + e_c, the
+  // full rows' place, but labelled by the next class), so that a model trained on full and
+  // partial rows gets every one wrong; the training partial rows are not tested.
+  FeatureTable tested = blobRows(data.entries, 5, 0, 3);
+  for (auto& label : tested.labels)
+    label = kClasses[(std::find(kClasses.begin(), kClasses.end(), label) - kClasses.begin() + 1) % 3];
+  data.tested_partial = tested;
+  ExperimentSpec spec = fixedLinear(SplitKind::cv);
+  spec.views = ViewProtocol::partial;
+  const ExperimentResult result = pcl_grasp::runExperiment(data, spec);
+  EXPECT_EQ(result.pooled.outcomes.size(), tested.rows.size());
+  EXPECT_EQ(result.pooled.accuracy, 0.0);
+  // Full views ignore it.
+  spec.views = ViewProtocol::full;
+  EXPECT_EQ(pcl_grasp::runExperiment(data, spec).pooled.outcomes.size(), data.full.rows.size());
+}
+
 TEST(RunExperiment, ZeroRepeatsIsAParameterError)
 {
   ExperimentSpec spec = fixedLinear(SplitKind::cv);
