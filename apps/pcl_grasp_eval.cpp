@@ -502,8 +502,8 @@ main(int argc, char** argv)
     }
     md << "). Full views: " << view_parameters.full_points << " surface points; partial views: "
        << view_parameters.partial_views << " per object (renderers "
-       << toString(view_parameters.renderers) << ", depth noise x[" << view_parameters.min_noise_scale
-       << ", " << view_parameters.max_noise_scale << "]), " << partial_views.skipped_views
+       << toString(view_parameters.renderers) << ", depth noise x["
+       << view_parameters.min_noise_scale << ", " << view_parameters.max_noise_scale << "]), " << partial_views.skipped_views
        << " skipped"
        << (tested_partial_views ? "; tested partial views by " + test_renderer_name + " only, " +
                                       std::to_string(tested_partial_views->skipped_views) +

@@ -203,8 +203,10 @@ TEST(RunExperiment, TestedPartialRowsAreTestedInsteadOfTrainingOnes)
   // full rows' place, but labelled by the next class), so that a model trained on full and
   // partial rows gets every one wrong; the training partial rows are not tested.
   FeatureTable tested = blobRows(data.entries, 5, 0, 3);
-  for (auto& label : tested.labels)
-    label = kClasses[(std::find(kClasses.begin(), kClasses.end(), label) - kClasses.begin() + 1) % 3];
+  for (auto& label : tested.labels) {
+    const auto c = std::find(kClasses.begin(), kClasses.end(), label) - kClasses.begin();
+    label = kClasses[(c + 1) % 3];
+  }
   data.tested_partial = tested;
   ExperimentSpec spec = fixedLinear(SplitKind::cv);
   spec.views = ViewProtocol::partial;

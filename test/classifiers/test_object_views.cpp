@@ -297,7 +297,8 @@ TEST(ObjectViewsPartial, RenderersTakeTurnsWithTheSameDraws)
   scanner_only.depth_noise = both.depth_noise = false;
   both.renderers = {pcl_grasp::ViewRenderer::scanner, pcl_grasp::ViewRenderer::hpr};
   ViewReport a, b;
-  const auto scanner_views = pcl_grasp::makeViews(mug(), ViewProtocol::partial, scanner_only, 9, &a);
+  const auto scanner_views =
+      pcl_grasp::makeViews(mug(), ViewProtocol::partial, scanner_only, 9, &a);
   const auto mixed_views = pcl_grasp::makeViews(mug(), ViewProtocol::partial, both, 9, &b);
   ASSERT_EQ(mixed_views.size(), 4u);
   ASSERT_EQ(scanner_views.size(), 4u);

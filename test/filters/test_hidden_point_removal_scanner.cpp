@@ -88,7 +88,8 @@ TEST(HiddenPointRemovalScanner, AxialNoiseMovesEachPointAlongItsRay)
     EXPECT_NEAR(a.normalized().dot(b.normalized()), 1.0, 1e-9);
     // Depth is world y + 1 for this camera.
     const double z = a.y();
-    sum_sq += std::pow((b.y() - z) / pcl_grasp::VirtualScanner::noiseSigma(static_cast<float>(z)), 2);
+    const double sigma = pcl_grasp::VirtualScanner::noiseSigma(static_cast<float>(z));
+    sum_sq += std::pow((b.y() - z) / sigma, 2);
   }
   EXPECT_NEAR(std::sqrt(sum_sq / clean.size()), 1.0, 0.05);
 }

@@ -31,8 +31,8 @@ struct HiddenPointRemovalParameters
  * Only the points selected by setIndices are considered; the output keeps their order (indices in
  * ascending input order), and removed indices are the others. Throws InputError for an empty
  * selection, fewer than 4 points, a non-finite point (remove NaN first, e.g.
- * pcl::removeNaNFromPointCloud), a point at the viewpoint, a viewpoint inside the convex hull of the
- * points (HPR is defined for a camera outside the object) or a degenerate (flat) configuration;
+ * pcl::removeNaNFromPointCloud), a point at the viewpoint, a viewpoint inside the convex hull of
+ * the points (HPR is defined for a camera outside the object) or a degenerate (flat) configuration;
  * ParameterError for a non-finite viewpoint or radius_factor not > 1.
  *
  * \code
