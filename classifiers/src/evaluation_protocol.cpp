@@ -115,8 +115,9 @@ runExperiment(const ExperimentData& data, const ExperimentSpec& spec,
   // recipe): a full-view test then also sees a model that learnt from partial views.
   FeatureTable train_table = data.full;
   train_table.append(data.partial);
-  const FeatureTable* test_table =
-      spec.views == ViewProtocol::partial ? &data.partial : &data.full;
+  const FeatureTable* test_table = &data.full;
+  if (spec.views == ViewProtocol::partial)
+    test_table = data.tested_partial ? &*data.tested_partial : &data.partial;
   std::vector<std::size_t> extra_objects;
   for (const FeatureTable* extra : {&data.extra_full, &data.extra_partial}) {
     if (extra->rows.empty())

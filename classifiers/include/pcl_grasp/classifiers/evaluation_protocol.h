@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,10 @@ struct ExperimentData
    * handleVisibleInViews): with the partial views, each fold's model predicts those of its test
    * objects into the result's pooled.apart_outcomes. */
   FeatureTable apart_partial;
+  /** When set, the partial views tested instead of `partial` (which then only trains): rows of
+   * the same objects from another renderer, to measure a model on a simulator it was not trained
+   * on. */
+  std::optional<FeatureTable> tested_partial;
 };
 
 struct ExperimentResult
