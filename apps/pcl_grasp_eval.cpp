@@ -10,7 +10,7 @@
 #include <pcl_grasp/classifiers/dataset_views.h>
 #include <pcl_grasp/classifiers/evaluation_protocol.h>
 #include <pcl_grasp/classifiers/one_vs_rest_svm.h>
-#include <pcl_grasp/classifiers/real_segments.h>
+#include <pcl_grasp/classifiers/real_data_protocol.h>
 #include <pcl_grasp/classifiers/synthetic_training_set.h>
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/signature_estimator.h>
@@ -177,15 +177,50 @@ resultJson(const Row& row, const std::vector<ManifestEntry>& entries)
   return out.str();
 }
 
-struct RealSegmentRow
+/** One run of the by-instance real-data protocol, scored per set and pooled. */
+struct RealDataRow
 {
-  std::string signature;
-  std::string kernel;
-  std::size_t correct = 0, total = 0;
-  std::size_t hidden_handle_correct = 0, hidden_handle_total = 0;
-  ConfusionMatrix confusion{kClasses};
-  std::vector<std::string> wrong;
+  std::string signature, kernel, objects;
+  RealDataResult result;
+  std::vector<std::pair<std::string, RealDataScore>> scores;  // per set, then "pooled"
 };
+
+std::string
+ratio(std::size_t correct, std::size_t total)
+{
+  return std::to_string(correct) + "/" + std::to_string(total) +
+         (total ? " (" + percent(double(correct) / total) + ")" : std::string());
+}
+
+std::string
+hiddenHandleText(const RealDataScore& score)
+{
+  std::ostringstream out;
+  for (const char* answer : {"mug", "bottle", "plate", "unknown", "error"}) {
+    const auto it = score.hidden_handle.find(answer);
+    const std::size_t n = it == score.hidden_handle.end() ? 0 : it->second;
+    if (n > 0 || std::string(answer) != "error")
+      out << (out.tellp() > 0 ? ", " : "") << answer << ' ' << n;
+  }
+  return out.str();
+}
+
+std::string
+scoreJson(const RealDataScore& score)
+{
+  std::ostringstream out;
+  out << "{\"correct\":" << score.correct << ",\"total\":" << score.total
+      << ",\"class_correct\":" << score.class_correct << ",\"class_total\":" << score.class_total
+      << ",\"other_correct\":" << score.other_correct << ",\"other_total\":" << score.other_total
+      << ",\"hidden_handle\":{";
+  bool first = true;
+  for (const auto& [answer, n] : score.hidden_handle) {
+    out << (first ? "" : ",") << jsonString(answer) << ":" << n;
+    first = false;
+  }
+  out << "}}";
+  return out.str();
+}
 
 }  // namespace
 
@@ -194,7 +229,9 @@ main(int argc, char** argv)
 {
   return pcl_grasp_apps::runApp("pcl_grasp_eval", [&]() {
     std::string manifest_path, signatures_text, kernels_text, splits_text, views_text;
-    std::string json_path, markdown_path, real_segments_path;
+    std::string json_path, markdown_path;
+    std::vector<std::string> real_paths, real_segment_paths;
+    bool no_real_training = false;
     ExperimentSpec base;
     ViewProtocolParameters view_parameters;
     ViewPreprocessing preprocessing;
@@ -214,7 +251,7 @@ main(int argc, char** argv)
         "comma-separated kernels: linear, quadratic, rbf")(
         "splits", po::value(&splits_text)->default_value("cv,holdout,source"),
         "comma-separated splits: cv (stratified group k-fold), holdout (3/4 - 1/4), source "
-        "(leave one source out)")(
+        "(leave one source out); none: no mesh protocol (with --real)")(
         "views", po::value(&views_text)->default_value("full,partial"),
         "comma-separated tested views: full, partial")(
         "folds", po::value(&base.folds)->default_value(base.folds), "k of the k-fold split")(
@@ -236,9 +273,13 @@ main(int argc, char** argv)
         "tested)")(
         "max-per-class", po::value(&max_per_class)->default_value(0),
         "use at most this many objects per label (0: all), for quick runs")(
-        "real-segments", po::value(&real_segments_path),
-        "also train on every object and test on these real Kinect segments (their manifest.tsv; "
-        "--sensor-origin and --no-sensor-origin apply to their files)")(
+        "real", po::value(&real_paths)->composing(),
+        "a real-data manifest (real_segments/ or real_views/ manifest.tsv; repeatable): each "
+        "physical instance is tested by a model trained on every object's views plus the real "
+        "views of every other instance (--sensor-origin and --no-sensor-origin apply to them)")(
+        "real-segments", po::value(&real_segment_paths)->composing(), "the same as --real")(
+        "no-real-training", po::bool_switch(&no_real_training),
+        "with --real: train on the meshes alone (one model tests every instance)")(
         "json", po::value(&json_path), "write every result as JSON to this file")(
         "markdown,o", po::value(&markdown_path), "write the Markdown report here, not to stdout")(
         "quiet,q", po::bool_switch(&quiet), "no progress bars");
@@ -261,16 +302,26 @@ main(int argc, char** argv)
     for (const auto& name : splitList(kernels_text))
       kernels.push_back(kernelFromName(name));
     std::vector<SplitKind> splits;
-    for (const auto& name : splitList(splits_text))
-      splits.push_back(parseSplitKind(name));
+    if (splits_text != "none")
+      for (const auto& name : splitList(splits_text))
+        splits.push_back(parseSplitKind(name));
     std::vector<ViewProtocol> view_kinds;
     for (const auto& name : splitList(views_text))
       view_kinds.push_back(parseViewProtocol(name));
     for (const auto& name : signature_names)
       makeSignatureEstimator(name);  // unknown names fail before the long work starts
+    real_paths.insert(real_paths.end(), real_segment_paths.begin(), real_segment_paths.end());
     std::vector<RealSegmentEntry> segments;
-    if (!real_segments_path.empty())
-      segments = readRealSegmentManifest(real_segments_path);
+    std::vector<std::string> real_sets;
+    for (const auto& path : real_paths) {
+      const auto entries = readRealSegmentManifest(path);
+      for (const auto& e : entries)
+        if (std::find(real_sets.begin(), real_sets.end(), e.set) == real_sets.end())
+          real_sets.push_back(e.set);
+      segments.insert(segments.end(), entries.begin(), entries.end());
+    }
+    if (splits.empty() && segments.empty())
+      throw ParameterError("--splits none needs --real");
 
     pcl_grasp_apps::ProgressBar bar(!quiet);
     const auto started = std::chrono::steady_clock::now();
@@ -324,7 +375,8 @@ main(int argc, char** argv)
       synthetic_partial = makeSyntheticViews(synthetic, ViewProtocol::partial, view_parameters);
 
     std::vector<Row> rows;
-    std::vector<RealSegmentRow> real_rows;
+    std::vector<RealDataRow> real_rows;
+    std::map<std::string, std::map<std::string, std::size_t>> real_wrong;
     std::map<std::string, std::pair<double, std::size_t>> signature_cost;
     for (const auto& signature_name : signature_names) {
       const auto signature = makeSignatureEstimator(signature_name);
@@ -397,68 +449,49 @@ main(int argc, char** argv)
                               })});
             }
 
-      for (const auto kernel : kernels) {
-        if (segments.empty())
-          break;
-        // Parameters by grid search over all objects, then one model on every view of them.
-        SvmParameters parameters = base.parameters;
-        parameters.kernel = kernel;
-        FeatureTable train = three.full;
-        train.append(three.partial);
-        train.append(three.extra_full);
-        train.append(three.extra_partial);
-        std::vector<std::size_t> every(three.entries.size());
-        for (std::size_t i = 0; i < every.size(); ++i)
-          every[i] = i;
-        for (const auto o : three.extra_full.object)
-          every.push_back(o);
-        std::sort(every.begin(), every.end());
-        every.erase(std::unique(every.begin(), every.end()), every.end());
-        if (base.grid)
-          parameters = gridSearch(train, every,
-                                  stratifiedGroupKFold(manifestLabels(three.entries),
-                                                       manifestGroups(three.entries), 3,
-                                                       base.seed + 1000),
-                                  kClasses, parameters, base.grid_values);
-        OneVsRestSvm svm;
-        svm.train(train.rows, train.labels, kClasses, parameters);
-        RealSegmentRow real;
-        real.signature = signature_name;
-        real.kernel = kernelName(kernel);
-        for (const auto& segment : segments) {
-          if (!segment.isScorable() || std::find(kClasses.begin(), kClasses.end(),
-                                                 segment.classLabel()) == kClasses.end())
-            continue;
-          std::string predicted;
-          try {
-            const auto cloud = loadRealSegment(segment);
-            const auto camera =
-                chooseSensorOrigin(sensor_policy, cloud->sensor_origin_.head<3>(), 1.0).origin;
-            cloud->sensor_origin_.setZero();
-            if (camera)
-              cloud->sensor_origin_.head<3>() = *camera;
-            predicted =
-                svm.predict(signature->compute(prepareForSignature(*cloud, preprocessing))).label;
+      if (!segments.empty()) {
+        const auto real = computeRealViewRows(
+            segments, *signature, preprocessing,
+            [&](pcl::PointCloud<pcl::PointXYZ>& cloud) {
+              const auto camera =
+                  chooseSensorOrigin(sensor_policy, cloud.sensor_origin_.head<3>(), 1.0).origin;
+              cloud.sensor_origin_.setZero();
+              if (camera)
+                cloud.sensor_origin_.head<3>() = *camera;
+            },
+            [&](std::size_t d, std::size_t t) { bar.update(signature_name + " real views", d, t); });
+        for (const auto& failure : real.failures)
+          std::cerr << "pcl_grasp_eval: warning: " << signature_name << ": " << failure << '\n';
+        for (const auto kernel : kernels)
+          for (const auto& [objects_name, data] : datasets) {
+            RealDataSpec spec;
+            spec.parameters = base.parameters;
+            spec.parameters.kernel = kernel;
+            spec.with_other = data == &all;
+            if (spec.with_other)
+              spec.parameters.rejection_margin = rejection_margin;
+            spec.real_training = !no_real_training;
+            spec.grid = base.grid;
+            spec.grid_values = base.grid_values;
+            spec.seed = base.seed;
+            RealDataRow row{signature_name, kernelName(kernel), objects_name, {}, {}};
+            const std::string label = signature_name + " " + row.kernel + " real, " + objects_name;
+            row.result = runRealDataProtocol(*data, real, spec, [&](std::size_t d, std::size_t t) {
+              bar.update(label, d, t);
+            });
+            for (const auto& set : real_sets)
+              row.scores.emplace_back(set, scoreRealOutcomes(row.result, real, kClasses, set));
+            row.scores.emplace_back("pooled", scoreRealOutcomes(row.result, real, kClasses));
+            for (const auto& o : row.result.outcomes) {
+              const auto& e = real.entries[o.row];
+              const bool known =
+                  std::find(kClasses.begin(), kClasses.end(), e.classLabel()) != kClasses.end();
+              if (known ? o.predicted != e.classLabel() : o.predicted != kUnknownLabel)
+                ++real_wrong[row.signature + ", " + row.kernel + ", " + objects_name]
+                            [e.instance_key + ": " + e.label + " -> " + o.predicted];
+            }
+            real_rows.push_back(std::move(row));
           }
-          catch (const InputError& error) {
-            predicted = "error";
-            std::cerr << "pcl_grasp_eval: warning: " << segment.file << ": " << error.what()
-                      << '\n';
-          }
-          const bool ok = predicted == segment.classLabel();
-          real.confusion.add(segment.label, predicted);
-          if (segment.hasHiddenHandle()) {
-            ++real.hidden_handle_total;
-            real.hidden_handle_correct += ok;
-          }
-          else {
-            ++real.total;
-            real.correct += ok;
-          }
-          if (!ok)
-            real.wrong.push_back(segment.file + " (" + segment.label + " -> " + predicted + ")");
-        }
-        real_rows.push_back(real);
       }
     }
     const double seconds =
@@ -505,24 +538,47 @@ main(int argc, char** argv)
       md << "| " << name << " | " << std::setprecision(2)
          << (cost.second ? cost.first / cost.second / 1000.0 : 0.0) << " ms |\n";
     if (!real_rows.empty()) {
-      md << "\n## Real Kinect segments\n\nTrained on every object (full and partial views), "
-            "tested on the scorable segments of `"
-         << real_segments_path
-         << "`. Mugs whose handle the camera cannot see are reported apart.\n\n"
-            "| signature | kernel | accuracy | mugs with hidden handle |\n|---|---|---|---|\n";
-      for (const auto& real : real_rows)
-        md << "| " << real.signature << " | " << real.kernel << " | " << real.correct << "/"
-           << real.total << " (" << percent(real.total ? double(real.correct) / real.total : 0.0)
-           << ") | " << real.hidden_handle_correct << "/" << real.hidden_handle_total << " |\n";
-      for (const auto& real : real_rows) {
-        md << "\n### " << real.signature << ", " << real.kernel << "\n\n"
-           << real.confusion.toMarkdown();
-        if (!real.wrong.empty()) {
-          md << "\nWrong:";
-          for (const auto& w : real.wrong)
-            md << " `" << w << "`;";
-          md << '\n';
-        }
+      std::map<std::string, std::pair<std::size_t, std::size_t>> instance_views;  // all, scored
+      for (const auto& e : segments) {
+        ++instance_views[e.instance_key].first;
+        instance_views[e.instance_key].second += isRealTestRow(e, kClasses, with_other);
+      }
+      md << "\n## Real data by instance\n\nManifests:";
+      for (const auto& path : real_paths)
+        md << " `" << path << "`";
+      md << ". "
+         << (no_real_training
+                 ? "One model trained on every object's full and partial views (no real view) "
+                   "tests every instance. "
+                 : "Each instance is tested by a model trained on every object's full and partial "
+                   "views plus the real views of every other instance (never the same physical "
+                   "object on both sides). ")
+         << (base.grid ? "C, gamma, degree by the same nested 3-fold grid search, over objects "
+                         "and real instances. "
+                       : "")
+         << "Ambiguous views are not scored; mugs whose handle the camera cannot see are counted "
+            "apart (never trained as mugs). With other: the other objects train as negatives and "
+            "are right only when rejected (margin "
+         << rejection_margin << ").\n\nInstances (views, scored):";
+      for (const auto& [key, n] : instance_views)
+        md << " `" << key << "` " << n.first << ", " << n.second << ";";
+      md << "\n\n| signature | kernel | objects | set | 3 classes | other rejected | all | "
+            "hidden-handle mugs called |\n|---|---|---|---|---|---|---|---|\n";
+      for (const auto& row : real_rows)
+        for (const auto& [set, score] : row.scores)
+          md << "| " << row.signature << " | " << row.kernel << " | " << row.objects << " | "
+             << set << " | " << ratio(score.class_correct, score.class_total) << " | "
+             << (score.other_total ? ratio(score.other_correct, score.other_total) : "-") << " | "
+             << ratio(score.correct, score.total) << " | " << hiddenHandleText(score) << " |\n";
+      for (const auto& row : real_rows) {
+        const std::string key = row.signature + ", " + row.kernel + ", " + row.objects;
+        std::vector<SvmParameters> chosen;
+        for (const auto& m : row.result.models)
+          chosen.push_back(m.parameters);
+        md << "\n" << key << ": " << describeParameters(chosen) << ". Wrong:";
+        for (const auto& [what, n] : real_wrong[key])
+          md << " `" << what << "` " << n << ";";
+        md << '\n';
       }
     }
     md << "\n## Details (paper's Table 2 layout: each binary SVM's errors, precision, recall, F1)"
@@ -559,13 +615,24 @@ main(int argc, char** argv)
       for (std::size_t i = 0; i < rows.size(); ++i)
         out << (i ? ",\n" : "\n")
             << resultJson(rows[i], rows[i].objects == "3 classes" ? three_class_entries : objects);
-      out << "\n],\"real_segments\":[";
-      for (std::size_t i = 0; i < real_rows.size(); ++i)
-        out << (i ? "," : "") << "{\"signature\":" << jsonString(real_rows[i].signature)
-            << ",\"kernel\":" << jsonString(real_rows[i].kernel)
-            << ",\"correct\":" << real_rows[i].correct << ",\"total\":" << real_rows[i].total
-            << ",\"hidden_handle_correct\":" << real_rows[i].hidden_handle_correct
-            << ",\"hidden_handle_total\":" << real_rows[i].hidden_handle_total << "}";
+      out << "\n],\"real\":[";
+      for (std::size_t i = 0; i < real_rows.size(); ++i) {
+        const auto& row = real_rows[i];
+        out << (i ? ",\n" : "\n") << "{\"signature\":" << jsonString(row.signature)
+            << ",\"kernel\":" << jsonString(row.kernel) << ",\"objects\":" << jsonString(row.objects)
+            << ",\"real_training\":" << (no_real_training ? "false" : "true") << ",\"sets\":{";
+        for (std::size_t k = 0; k < row.scores.size(); ++k)
+          out << (k ? "," : "") << jsonString(row.scores[k].first) << ":"
+              << scoreJson(row.scores[k].second);
+        out << "},\"parameters\":"
+            << pcl_grasp_apps::jsonArray(row.result.models, [](const RealInstanceModel& m) {
+                 return "{\"instance\":" + jsonString(m.instance) + ",\"parameters\":" +
+                        jsonString(m.parameters.toString()) +
+                        ",\"training_rows\":" + std::to_string(m.training_rows) +
+                        ",\"real_training_rows\":" + std::to_string(m.real_training_rows) + "}";
+               })
+            << "}";
+      }
       out << "]}\n";
       if (!out)
         throw InputError(json_path + ": cannot write");

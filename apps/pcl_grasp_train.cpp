@@ -8,12 +8,14 @@
 #include <pcl_grasp/classifiers/dataset_views.h>
 #include <pcl_grasp/classifiers/evaluation_protocol.h>
 #include <pcl_grasp/classifiers/model_bundle.h>
+#include <pcl_grasp/classifiers/real_data_protocol.h>
 #include <pcl_grasp/core/errors.h>
 #include <pcl_grasp/features/signature_estimator.h>
 
 #include <boost/algorithm/string.hpp>
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <iomanip>
@@ -29,6 +31,7 @@ main(int argc, char** argv)
 {
   return pcl_grasp_apps::runApp("pcl_grasp_train", [&]() {
     std::string manifest_path, output, signature_name, kernel_name, views_text;
+    std::vector<std::string> real_paths;
     ViewProtocolParameters view_parameters;
     ViewPreprocessing preprocessing;
     SvmParameters parameters;
@@ -63,6 +66,10 @@ main(int argc, char** argv)
         "rejection-margin",
         po::value(&parameters.rejection_margin)->default_value(parameters.rejection_margin),
         "predict 'unknown' when every margin is below this (-inf: never)")(
+        "real", po::value(&real_paths)->composing(),
+        "also train on the scorable views of this real-data manifest (real_segments/ or "
+        "real_views/ manifest.tsv; repeatable): not ambiguous, no hidden-handle mug, 'other' only "
+        "with --other; each physical instance is one group of the cross-validation")(
         "quiet,q", po::bool_switch(&quiet), "no progress bar");
     pcl_grasp_apps::addViewOptions(options, view_parameters, preprocessing);
     po::variables_map vm;
@@ -110,11 +117,29 @@ main(int argc, char** argv)
       table.append(part);
     }
 
-    std::vector<std::size_t> every(objects.size());
-    for (std::size_t i = 0; i < every.size(); ++i)
-      every[i] = i;
-    const auto cv_folds =
-        stratifiedGroupKFold(manifestLabels(objects), manifestGroups(objects), folds, seed);
+    std::vector<RealSegmentEntry> real_entries;
+    for (const auto& path : real_paths) {
+      const auto entries = readRealSegmentManifest(path);
+      real_entries.insert(real_entries.end(), entries.begin(), entries.end());
+    }
+    const RealViewRows real = computeRealViewRows(
+        real_entries, *signature, preprocessing, {},
+        [&](std::size_t d, std::size_t t) { bar.update("real views", d, t); });
+    for (const auto& failure : real.failures)
+      std::cerr << "pcl_grasp_train: warning: " << failure << '\n';
+    ExperimentData meshes;
+    meshes.entries = objects;
+    meshes.full = table;
+    RealDataSpec real_spec;
+    real_spec.classes = classes;
+    real_spec.with_other = with_other;
+    table = realTrainingTable(meshes, real, real_spec, "");
+    const std::size_t real_rows = table.rows.size() - meshes.full.rows.size();
+
+    std::vector<std::size_t> every = table.object;
+    std::sort(every.begin(), every.end());
+    every.erase(std::unique(every.begin(), every.end()), every.end());
+    const auto cv_folds = objectAndInstanceFolds(meshes, real, table, folds, seed);
     double cv_accuracy = 0.0;
     if (!no_grid)
       parameters = gridSearch(table, every, cv_folds, classes, parameters, ParameterGrid{},
@@ -150,6 +175,7 @@ main(int argc, char** argv)
         {"objects", count_text.str()},
         {"views", views_text},
         {"rows", std::to_string(table.rows.size())},
+        {"real_rows", std::to_string(real_rows)},
         {"full_points", std::to_string(view_parameters.full_points)},
         {"partial_views", std::to_string(view_parameters.partial_views)},
         {"view_seed", std::to_string(view_parameters.seed)},
@@ -162,13 +188,15 @@ main(int argc, char** argv)
         {"parameters", parameters.toString()},
         {"trained", date},
         {"command", command.str()}};
+    if (!real_paths.empty())
+      metadata["real"] = boost::algorithm::join(real_paths, ",");
     saveBundle(output, svm, signature->configuration(), signature->size(), metadata);
 
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::cout << "pcl_grasp_train: " << output << ": signature " << signature_name << ", "
               << objects.size() << " objects (" << count_text.str() << "), " << table.rows.size()
-              << " views, " << parameters.toString() << "\n"
+              << " views (" << real_rows << " real), " << parameters.toString() << "\n"
               << "  " << folds << "-fold CV accuracy " << std::fixed << std::setprecision(1)
               << 100.0 * cv_accuracy << "% (" << per_class.str() << "), " << std::setprecision(0)
               << seconds << " s\n";

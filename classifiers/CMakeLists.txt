@@ -18,6 +18,7 @@ pcl_grasp_add_module(classifiers
     src/object_views.cpp
     src/one_vs_rest_svm.cpp
     src/prediction.cpp
+    src/real_data_protocol.cpp
     src/real_segments.cpp
     src/svm_parameters.cpp
     src/synthetic_training_set.cpp

@@ -4,18 +4,83 @@
 #include <pcl_grasp/io/tsv_table.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <limits>
+#include <map>
 
 namespace pcl_grasp
 {
+namespace
+{
+/** "a b" is a word prefix of "a b c" (and of itself). */
+bool
+isWordPrefix(const std::string& prefix, const std::string& name)
+{
+  return name.compare(0, prefix.size(), prefix) == 0 &&
+         (name.size() == prefix.size() || name[prefix.size()] == ' ');
+}
+
+/** Instance keys of rows without an instance column: one per physical object named by the notes,
+ * or the whole set if a note names none. */
+void
+assignObjectKeys(std::vector<RealSegmentEntry>& entries, const std::string& set)
+{
+  std::vector<std::string> names;
+  for (const auto& e : entries) {
+    names.push_back(physicalObjectFromNote(e.note));
+    if (names.back().empty()) {
+      for (auto& each : entries)
+        each.instance_key = set;
+      return;
+    }
+  }
+  // Each name maps to the shortest name that is a word prefix of it (chains shorten to the root).
+  std::map<std::string, std::string> root;
+  std::vector<std::string> sorted = names;
+  std::sort(sorted.begin(), sorted.end(),
+            [](const std::string& a, const std::string& b) { return a.size() < b.size(); });
+  for (const auto& name : sorted) {
+    std::string r = name;
+    for (const auto& [known, known_root] : root)
+      if (isWordPrefix(known, name) && known_root.size() < r.size())
+        r = known_root;
+    root.emplace(name, r);
+  }
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    entries[i].instance_key = set + "/" + root.at(names[i]);
+}
+}  // namespace
+
+std::string
+physicalObjectFromNote(const std::string& note)
+{
+  std::string name = note.substr(0, note.find_first_of(",;("));
+  for (const char* stop : {" with ", " lying", " standing", " upright", " upside-down",
+                           " stacked"}) {
+    const auto at = (" " + name + " ").find(stop);
+    if (at != std::string::npos)
+      name = name.substr(0, at > 0 ? at - 1 : 0);
+  }
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const auto first = name.find_first_not_of(" \t");
+  if (first == std::string::npos)
+    return {};
+  return name.substr(first, name.find_last_not_of(" \t") - first + 1);
+}
+
 std::vector<RealSegmentEntry>
 readRealSegmentManifest(const std::string& manifest_path)
 {
   const io::TsvTable table(manifest_path);
   table.requireColumns({"file", "label"});
 
+  const bool has_instance = table.hasColumn("instance");
+  if (has_instance)
+    table.requireColumns({"category"});
   const auto folder = std::filesystem::absolute(manifest_path).parent_path();
+  const std::string set = folder.filename().string();
   std::vector<RealSegmentEntry> entries;
   for (std::size_t row = 0; row < table.rows(); ++row) {
     auto get = [&](const char* name) { return table.field(row, name); };
@@ -50,8 +115,20 @@ readRealSegmentManifest(const std::string& manifest_path)
     if (has("camera_in_table_frame"))
       e.camera_in_table_frame = vector3("camera_in_table_frame");
     e.note = get("note");
+    e.set = set;
+    e.view = get("view");
+    e.category = get("category");
+    if (has_instance) {
+      if (e.category.empty())
+        table.fail(row, "category", "empty");
+      e.instance = static_cast<int>(
+          std::min<long long>(table.count(row, "instance"), std::numeric_limits<int>::max()));
+      e.instance_key = set + "/" + e.category + "_" + std::to_string(e.instance);
+    }
     entries.push_back(std::move(e));
   }
+  if (!has_instance)
+    assignObjectKeys(entries, set);
   return entries;
 }
 

@@ -158,3 +158,113 @@ TEST(RealSegment, MissingPcdIsAnInputError)
   entry.path = "/nonexistent/a.pcd";
   EXPECT_THROW(pcl_grasp::loadRealSegment(entry), pcl_grasp::InputError);
 }
+
+namespace
+{
+const std::string kViewsHeader =
+    "file\tcategory\tinstance\tview\tn_points\tlabel\tambiguous\toccluded\theight_m\twidth_m\t"
+    "up_normal_camera\tcamera_in_table_frame\tnote\n";
+
+std::string
+viewRow(const std::string& file, const std::string& category, const std::string& instance,
+        const std::string& label, const std::string& ambiguous = "0")
+{
+  return file + "\t" + category + "\t" + instance + "\t1_6\t2129\t" + label + "\t" + ambiguous +
+         "\t0\t0.068\t0.064\t-0.00750 -0.99995 0.00646\t-0.7553 0.0000 0.1421\ta view\n";
+}
+
+/** A real_segments row with the given note (the object's name comes from it). */
+std::string
+noteRow(const std::string& file, const std::string& label, const std::string& note)
+{
+  std::string r = row(file, label);
+  return r.substr(0, r.rfind('\t') + 1) + note + "\n";
+}
+}  // namespace
+
+TEST(RealViewManifest, ReadsCategoryInstanceAndViewIntoTheInstanceKey)
+{
+  TempDir dir;
+  const std::string path = dir.file("manifest.tsv");
+  writeFile(path, kViewsHeader + viewRow("coffee_mug_1_1_6.pcd", "coffee_mug", "1", "mug") +
+                      viewRow("coffee_mug_1_2_9.pcd", "coffee_mug", "1", "mug_hidden_handle") +
+                      viewRow("water_bottle_2_1_3.pcd", "water_bottle", "2", "bottle"));
+  const auto rows = pcl_grasp::readRealSegmentManifest(path);
+  ASSERT_EQ(rows.size(), 3u);
+  const std::string set = dir.path().filename().string();
+  EXPECT_EQ(rows[0].set, set);
+  EXPECT_EQ(rows[0].category, "coffee_mug");
+  EXPECT_EQ(rows[0].instance, 1);
+  EXPECT_EQ(rows[0].view, "1_6");
+  EXPECT_EQ(rows[0].n_points, 2129u);
+  EXPECT_FLOAT_EQ(rows[0].camera_in_table_frame.z(), 0.1421f);
+  EXPECT_EQ(rows[0].instance_key, set + "/coffee_mug_1");
+  EXPECT_EQ(rows[1].instance_key, set + "/coffee_mug_1");
+  EXPECT_TRUE(rows[1].hasHiddenHandle());
+  EXPECT_EQ(rows[2].instance_key, set + "/water_bottle_2");
+  EXPECT_EQ(rows[2].scene, "");
+  EXPECT_EQ(rows[2].object_id, 0);
+}
+
+TEST(RealViewManifest, MalformedInstanceOrMissingCategoryNamesFileLineAndColumn)
+{
+  TempDir dir;
+  const std::string path = dir.file("manifest.tsv");
+  writeFile(path, kViewsHeader + viewRow("a.pcd", "ball", "1", "other") +
+                      viewRow("b.pcd", "ball", "one", "other"));
+  expectError(path, {path + ":3:", "instance", "'one'"});
+  writeFile(path, kViewsHeader + viewRow("a.pcd", "", "1", "other"));
+  expectError(path, {path + ":2:", "category", "empty"});
+  writeFile(path, "file\tinstance\tlabel\na.pcd\t1\tother\n");
+  expectError(path, {path, "'category'"});
+}
+
+TEST(RealSegmentManifest, ThePhysicalObjectComesFromTheNote)
+{
+  using pcl_grasp::physicalObjectFromNote;
+  EXPECT_EQ(physicalObjectFromNote("white bowl, upright"), "white bowl");
+  EXPECT_EQ(physicalObjectFromNote("White Bowl upside-down (dome with foot ring)"), "white bowl");
+  EXPECT_EQ(physicalObjectFromNote("yellow plastic bowl/pot with two tab handles, upside-down"),
+            "yellow plastic bowl/pot");
+  EXPECT_EQ(physicalObjectFromNote("round cookie tin lying on its side (standing on its rim)"),
+            "round cookie tin");
+  EXPECT_EQ(physicalObjectFromNote("tea canister; stacked"), "tea canister");
+  EXPECT_EQ(physicalObjectFromNote("upright, nothing else"), "");
+  EXPECT_EQ(physicalObjectFromNote(""), "");
+}
+
+TEST(RealSegmentManifest, OneInstancePerPhysicalObjectNamedByTheNotes)
+{
+  TempDir dir;
+  const std::string path = dir.file("manifest.tsv");
+  writeFile(path, kHeader + noteRow("a.pcd", "plate", "white bowl, upright") +
+                      noteRow("b.pcd", "plate", "white bowl upside-down") +
+                      noteRow("c.pcd", "bottle", "tea canister, upright") +
+                      noteRow("d.pcd", "bottle", "tea canister lid (tin)") +
+                      noteRow("e.pcd", "bottle", "round cookie tin lying on its side") +
+                      noteRow("f.pcd", "mug_hidden_handle", "white mug with a band, upright"));
+  const auto rows = pcl_grasp::readRealSegmentManifest(path);
+  ASSERT_EQ(rows.size(), 6u);
+  const std::string set = dir.path().filename().string();
+  EXPECT_EQ(rows[0].instance_key, set + "/white bowl");
+  EXPECT_EQ(rows[1].instance_key, set + "/white bowl");
+  EXPECT_EQ(rows[2].instance_key, set + "/tea canister");
+  // A name that extends another by whole words is the same object, described at more length.
+  EXPECT_EQ(rows[3].instance_key, set + "/tea canister");
+  EXPECT_EQ(rows[4].instance_key, set + "/round cookie tin");
+  EXPECT_EQ(rows[5].instance_key, set + "/white mug");
+  EXPECT_EQ(rows[0].instance, -1);
+}
+
+TEST(RealSegmentManifest, ANoteNamingNoObjectMakesTheWholeSetOneInstance)
+{
+  TempDir dir;
+  const std::string path = dir.file("manifest.tsv");
+  writeFile(path, kHeader + noteRow("a.pcd", "plate", "white bowl, upright") +
+                      noteRow("b.pcd", "bottle", ""));
+  const auto rows = pcl_grasp::readRealSegmentManifest(path);
+  ASSERT_EQ(rows.size(), 2u);
+  const std::string set = dir.path().filename().string();
+  EXPECT_EQ(rows[0].instance_key, set);
+  EXPECT_EQ(rows[1].instance_key, set);
+}
