@@ -232,6 +232,7 @@ main(int argc, char** argv)
     std::string json_path, markdown_path;
     std::vector<std::string> real_paths, real_segment_paths;
     bool no_real_training = false;
+    std::size_t real_max_views = 0;
     ExperimentSpec base;
     ViewProtocolParameters view_parameters;
     ViewPreprocessing preprocessing;
@@ -280,6 +281,8 @@ main(int argc, char** argv)
         "real-segments", po::value(&real_segment_paths)->composing(), "the same as --real")(
         "no-real-training", po::bool_switch(&no_real_training),
         "with --real: train on the meshes alone (one model tests every instance)")(
+        "real-max-views", po::value(&real_max_views)->default_value(0),
+        "with --real: at most this many training views per real instance (0: all)")(
         "json", po::value(&json_path), "write every result as JSON to this file")(
         "markdown,o", po::value(&markdown_path), "write the Markdown report here, not to stdout")(
         "quiet,q", po::bool_switch(&quiet), "no progress bars");
@@ -471,6 +474,7 @@ main(int argc, char** argv)
             if (spec.with_other)
               spec.parameters.rejection_margin = rejection_margin;
             spec.real_training = !no_real_training;
+            spec.max_views_per_instance = real_max_views;
             spec.grid = base.grid;
             spec.grid_values = base.grid_values;
             spec.seed = base.seed;
@@ -552,14 +556,19 @@ main(int argc, char** argv)
                    "tests every instance. "
                  : "Each instance is tested by a model trained on every object's full and partial "
                    "views plus the real views of every other instance (never the same physical "
-                   "object on both sides). ")
-         << (base.grid ? "C, gamma, degree by the same nested 3-fold grid search, over objects "
-                         "and real instances. "
-                       : "")
+                   "object on both sides)" +
+                       (real_max_views ? ", at most " + std::to_string(real_max_views) +
+                                             " training views per instance. "
+                                       : std::string(". ")))
+         << (!base.grid           ? ""
+             : no_real_training ? "C, gamma, degree by the same nested 3-fold grid search over "
+                                  "objects. "
+                                : "C, gamma, degree by the same nested 3-fold grid search, over "
+                                  "objects and the training side's real instances. ")
          << "Ambiguous views are not scored; mugs whose handle the camera cannot see are counted "
             "apart (never trained as mugs). With other: the other objects train as negatives and "
             "are right only when rejected (margin "
-         << rejection_margin << ").\n\nInstances (views, scored):";
+         << jsonNumber(rejection_margin) << ").\n\nInstances (views, scored):";
       for (const auto& [key, n] : instance_views)
         md << " `" << key << "` " << n.first << ", " << n.second << ";";
       md << "\n\n| signature | kernel | objects | set | 3 classes | other rejected | all | "

@@ -112,10 +112,27 @@ realTrainingTable(const ExperimentData& meshes, const RealViewRows& real, const 
     return table;
   const auto instances = instancesOf(real);
   const std::size_t base = realObjectBase(meshes);
+  std::vector<std::vector<std::size_t>> usable(instances.size());
   for (std::size_t i = 0; i < real.entries.size(); ++i) {
     const auto& e = real.entries[i];
-    if (e.instance_key == test_instance || real.rows[i].empty() ||
-        !isRealTrainingRow(e, spec.classes, spec.with_other))
+    if (e.instance_key != test_instance && !real.rows[i].empty() &&
+        isRealTrainingRow(e, spec.classes, spec.with_other))
+      usable[static_cast<std::size_t>(
+                 std::find(instances.begin(), instances.end(), e.instance_key) -
+                 instances.begin())]
+          .push_back(i);
+  }
+  std::vector<bool> take(real.entries.size(), false);
+  for (const auto& rows : usable) {
+    const std::size_t n = spec.max_views_per_instance == 0
+                              ? rows.size()
+                              : std::min(rows.size(), spec.max_views_per_instance);
+    for (std::size_t j = 0; j < n; ++j)
+      take[rows[j * rows.size() / n]] = true;
+  }
+  for (std::size_t i = 0; i < real.entries.size(); ++i) {
+    const auto& e = real.entries[i];
+    if (!take[i])
       continue;
     if (!table.entry_names.empty() && real.rows[i].size() != table.entry_names.size())
       throw InputError(e.file + ": its signature row has " + std::to_string(real.rows[i].size()) +

@@ -160,6 +160,15 @@ TEST(RealDataProtocol, NoInstanceTrainsItsOwnTestAndHiddenHandlesNeverTrainAsMug
       EXPECT_EQ(real_objects.count(tested_object), 0u) << tested;
     }
   }
+  // At most one view per instance: bottle_2 and mug_2 (2 views) and mug_1 (3 handle views) give
+  // one each, evenly spaced from the first.
+  auto capped = linearSpec(false);
+  capped.max_views_per_instance = 1;
+  const FeatureTable one = realTrainingTable(meshes, real, capped, "views/bottle_1");
+  EXPECT_EQ(one.rows.size(), meshes.full.rows.size() + 3);
+  capped.max_views_per_instance = 2;
+  EXPECT_EQ(realTrainingTable(meshes, real, capped, "views/bottle_1").rows.size(),
+            meshes.full.rows.size() + 6);
   auto off = linearSpec(false);
   off.real_training = false;
   EXPECT_EQ(realTrainingTable(meshes, real, off, "").rows.size(), meshes.full.rows.size());

@@ -59,6 +59,9 @@ struct RealDataSpec
   bool with_other = false;
   /** false: one model on the meshes alone tests every instance (the baseline). */
   bool real_training = true;
+  /** At most this many training views of each real instance (evenly spaced in manifest order),
+   * so that one object seen 120 times does not outweigh the meshes; 0: all. */
+  std::size_t max_views_per_instance = 0;
   bool grid = true;  ///< nested grid search on each training side
   ParameterGrid grid_values;
   std::size_t inner_folds = 3;
