@@ -19,6 +19,7 @@ pcl_grasp_add_module(classifiers
     src/object_views.cpp
     src/one_vs_rest_svm.cpp
     src/prediction.cpp
+    src/real_data_protocol.cpp
     src/real_segments.cpp
     src/rejection_calibration.cpp
     src/svm_parameters.cpp
