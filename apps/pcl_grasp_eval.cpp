@@ -441,22 +441,24 @@ main(int argc, char** argv)
           [&](std::size_t d, std::size_t t) { bar.update("partial views", d, t); });
     for (const auto& failure : full_views.failures)
       std::cerr << "pcl_grasp_eval: warning: " << failure << '\n';
-    // Partial views of mugs that do not show the handle are tested apart.
-    DatasetViews hidden_handle_views;
-    hidden_handle_views.views.resize(objects.size());
-    std::size_t hidden_handle_count = 0;
-    for (std::size_t i = 0; i < objects.size() && need_partial; ++i) {
-      if (objects[i].label != "mug" || partial_views.views[i].empty())
-        continue;
-      const auto visible = handleVisibleInViews(loadUprightMesh(objects[i]),
-                                                partial_views.views[i], partial_views.poses[i]);
-      auto& kept = partial_views.views[i];
-      std::vector<pcl::PointCloud<pcl::PointXYZ>> shown;
-      for (std::size_t v = 0; v < kept.size(); ++v)
-        (visible[v] ? shown : hidden_handle_views.views[i]).push_back(std::move(kept[v]));
-      hidden_handle_count += hidden_handle_views.views[i].size();
-      kept = std::move(shown);
-    }
+    // Partial views of mugs that do not show the handle are tested apart (and never trained on).
+    const auto splitHiddenHandleViews = [&](DatasetViews& views) {
+      DatasetViews hidden;
+      hidden.views.resize(objects.size());
+      for (std::size_t i = 0; i < objects.size() && need_partial; ++i) {
+        if (objects[i].label != "mug" || views.views[i].empty())
+          continue;
+        const auto visible =
+            handleVisibleInViews(loadUprightMesh(objects[i]), views.views[i], views.poses[i]);
+        auto& kept = views.views[i];
+        std::vector<pcl::PointCloud<pcl::PointXYZ>> shown;
+        for (std::size_t v = 0; v < kept.size(); ++v)
+          (visible[v] ? shown : hidden.views[i]).push_back(std::move(kept[v]));
+        kept = std::move(shown);
+      }
+      return hidden;
+    };
+    DatasetViews hidden_handle_views = splitHiddenHandleViews(partial_views);
     std::optional<DatasetViews> tested_partial_views;
     if (!test_renderer_name.empty() && need_partial) {
       ViewProtocolParameters test_parameters = view_parameters;
@@ -466,8 +468,12 @@ main(int argc, char** argv)
       tested_partial_views = makeDatasetViews(
           objects, ViewProtocol::partial, test_parameters,
           [&](std::size_t d, std::size_t t) { bar.update("tested partial views", d, t); });
+      hidden_handle_views = splitHiddenHandleViews(*tested_partial_views);
     }
 
+    std::size_t hidden_handle_count = 0;
+    for (const auto& views : hidden_handle_views.views)
+      hidden_handle_count += views.size();
     std::vector<std::size_t> three_class_objects;
     std::vector<ManifestEntry> three_class_entries;
     for (std::size_t i = 0; i < objects.size(); ++i)

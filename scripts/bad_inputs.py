@@ -308,7 +308,7 @@ def make_cases(tmp, build_dir):
                                                                (0, 0, 0.2)])))
     add("degenerate", "2 points", write("degenerate/two.pcd", pcd_ascii(points[:2])))
     # Without filters the outlier removal does not stop them first: what the later stages say.
-    no_filters = write("config/no_filters.yaml", "signature: ours\nmodel: %s\n"
+    no_filters = write("config/no_filters.yaml", "signature: ours+profile\nmodel: %s\n"
                        % os.path.join(REPO, "models", "default"))
     for name, label in (("identical", "1000 identical points"), ("collinear", "3 collinear points"),
                         ("two", "2 points")):

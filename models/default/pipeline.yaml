@@ -17,9 +17,8 @@ filters:
   # 20 and 2 sd, removed 3.8%, of which 12% are among the 0.5%), at 0.6 instead of 21 ms of CPU
   # per 10k-point view (bench_filters), with the same classes as StatisticalOutlierRemoval but
   # for two mugs whose handle is hidden (mug here, bottle with it). On the 255 real PrimeSense
-  # views: 0.9% removed (SOR 4.1%), 26 classes differ, 8 coffee-mug views become mug and 6 stop
-  # being mug. The shipped .svm files were
-  # trained with StatisticalOutlierRemoval; retrain with --filters models/default/pipeline.yaml.
+  # views: 0.9% removed (SOR 4.1%). The bundle was trained with these two filters in front of
+  # every view (pcl_grasp_train --filters models/default/pipeline.yaml; metadata.yaml).
   - type: voxel_neighbour_outlier_removal
     cell_size_m: 0.003
     min_block_points: 5
@@ -31,19 +30,24 @@ alignment:
   normalize_yaw: true
   centre: bounding_box
 
-# The signature the bundle was trained on (a different one is a ModelError on load).
-signature: ours
+# The signature the bundle was trained on (a different one is a ModelError on load): the paper's
+# 14 values and the 9 of the radial profile (docs/features.md), which tells the turned shapes of
+# bottles, plates and mugs from boxes, fruit and toys.
+signature: ours+profile
 
 # The bundle folder, relative to this file.
 model: .
 
-# Uncomment to override the bundle's rejection margin (below it the object is "unknown").
+# The bundle's rejection margin was chosen by cross-validation on the dev "other" objects
+# (metadata.yaml: rejection_calibration); below it the object is "unknown". Uncomment to override
+# (higher: more "unknown").
 # rejection_margin: -0.5
 
 # Uncomment to change the most points a cloud may have (larger ones are refused; default 10 million).
 # max_input_points: 10000000
 
 # Grasp strategies per class, tried in order (the first feasible wins), and the gripper (m).
+# An "unknown" object gets the side grasp, which needs no class (unknown: [] gives it none).
 grasp:
   strategies:
     bottle: [bottle_side]

@@ -240,7 +240,11 @@ TEST_F(TinyDataset, EvalTestsTheViewsOfTheTestRenderer)
   EXPECT_EQ(tree.get<std::string>("test_renderer"), "hpr");
   const auto& results = tree.get_child("results");
   ASSERT_EQ(results.size(), 1u);
-  EXPECT_EQ(results.begin()->second.get<int>("test_rows"), 24);  // 12 objects x 2 HPR views
+  // 12 objects x 2 HPR views: tested, or (a mug view that does not show its handle) tested apart.
+  int apart = 0;
+  for (const auto& [label, n] : results.begin()->second.get_child("hidden_handle_views"))
+    apart += n.get_value<int>();
+  EXPECT_EQ(results.begin()->second.get<int>("test_rows") + apart, 24);
 }
 
 TEST_F(TinyDataset, EvalMissingManifestIsOneErrorLineNamingIt)

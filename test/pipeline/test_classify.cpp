@@ -150,5 +150,5 @@ TEST(Classify, DefaultUsesTheShippedConfiguration)
   EXPECT_TRUE(label == "unknown" ||
               std::find(classes.begin(), classes.end(), label) != classes.end())
       << label;
-  EXPECT_EQ(classify.getPipeline()->getSignature()->name(), "ours");
+  EXPECT_EQ(classify.getPipeline()->getSignature()->name(), "ours+profile");
 }

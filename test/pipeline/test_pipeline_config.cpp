@@ -274,7 +274,7 @@ TEST(PipelineConfig, ShippedDefaultConfigParses)
   EXPECT_EQ(std::filesystem::path(path).filename(), "pipeline.yaml");
   const auto config = pcl_grasp::loadPipelineConfig(std::string(PCL_GRASP_SOURCE_DIR) +
                                                     "/models/default/pipeline.yaml");
-  EXPECT_EQ(config.signature, "ours");
+  EXPECT_EQ(config.signature, "ours+profile");
   ASSERT_EQ(config.filters.size(), 2u);
   EXPECT_EQ(config.filters[0].type, "voxel_grid");
   // The voxel-neighbour outlier removal on the voxel grid's own cells (issue 18: StatisticalOutlier

@@ -24,7 +24,7 @@ def test_pipeline_properties(pipeline):
     assert pipeline.classes == ["bottle", "plate", "mug"] or set(pipeline.classes) == {
         "bottle", "plate", "mug"}
     assert pipeline.config_path == pcl_grasp.default_config_path()
-    assert pipeline.signature == "ours"
+    assert pipeline.signature == "ours+profile"
     np.testing.assert_array_equal(pipeline.up, [0, 0, 1])
     assert pipeline.gripper == pcl_grasp.GripperModel()
     assert "Pipeline(config=" in repr(pipeline)

@@ -64,9 +64,12 @@ def test_coordinates_beyond_the_pipelines_range_name_the_row(pipeline, mug_point
 
 
 @pytest.mark.parametrize("points, message", [
-    (np.eye(3)[:2] * 0.05, r"outlier_removal: needs more than mean_k = 20 points .* got 2"),
-    (np.zeros((50, 3)), r"outlier_removal: .* got 1"),  # one point, 50 times
-    (np.stack([np.linspace(0, 0.1, 50)] + [np.zeros(50)] * 2, 1), r"all points on a line"),
+    (np.eye(3)[:2] * 0.05,
+     r"voxel_neighbour_outlier_removal: needs at least min_block_points = 5 points .* got 2"),
+    (np.zeros((50, 3)), r"voxel_neighbour_outlier_removal: .* got 1"),  # one point, 50 times
+    # A line of cells has at most 3 points in a block: the outlier stage leaves nothing.
+    (np.stack([np.linspace(0, 0.1, 50)] + [np.zeros(50)] * 2, 1),
+     r"no points left after filter stage 'voxel_neighbour_outlier_removal'"),
 ])
 def test_tiny_and_degenerate_clouds_are_input_errors(pipeline, points, message):
     with pytest.raises(pcl_grasp.InputError, match=message):
