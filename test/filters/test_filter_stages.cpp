@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "expect_error.h"
+
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -21,6 +23,7 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
 namespace
 {
+using pcl_grasp_test::expectParameterError;
 /** n x n x n points at (offset + i * spacing, ...), i = 0..n-1. */
 Cloud::Ptr
 makeGrid(int n, float spacing, float offset)
@@ -42,20 +45,6 @@ allFinite(const Cloud& cloud)
   return true;
 }
 
-/** Runs make() expecting a ParameterError whose message names every one of words. */
-void
-expectParameterError(const std::function<void()>& make, const std::vector<std::string>& words)
-{
-  try {
-    make();
-    ADD_FAILURE() << "no ParameterError";
-  }
-  catch (const pcl_grasp::ParameterError& e) {
-    for (const auto& word : words)
-      EXPECT_NE(std::string(e.what()).find(word), std::string::npos)
-          << "'" << word << "' not in: " << e.what();
-  }
-}
 }  // namespace
 
 TEST(VoxelGridStage, GridOfOneMillimetreWithTwoMillimetreLeavesGives125Centroids)

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "expect_error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -23,6 +25,7 @@ using Parameters = pcl_grasp::VoxelNeighbourOutlierRemovalParameters;
 
 namespace
 {
+using pcl_grasp_test::expectParameterError;
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 Cloud::Ptr
@@ -126,19 +129,6 @@ randomCloud(unsigned int seed, std::size_t n, float cell)
   return cloud;
 }
 
-void
-expectParameterError(const std::function<void()>& run, const std::vector<std::string>& words)
-{
-  try {
-    run();
-    ADD_FAILURE() << "no ParameterError";
-  }
-  catch (const pcl_grasp::ParameterError& e) {
-    for (const auto& word : words)
-      EXPECT_NE(std::string(e.what()).find(word), std::string::npos)
-          << "'" << word << "' not in: " << e.what();
-  }
-}
 }  // namespace
 
 TEST(VoxelNeighbourOutlierRemoval, KeepsAPlaneOfCellsAndDropsIsolatedPoints)
