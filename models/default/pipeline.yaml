@@ -47,13 +47,14 @@ model: .
 # max_input_points: 10000000
 
 # Grasp strategies per class, tried in order (the first feasible wins), and the gripper (m).
-# An "unknown" object gets the side grasp, which needs no class (unknown: [] gives it none).
+# An "unknown" object gets the side grasp, which needs no class, or where it is too wide for the
+# gripper (a wide tin, a pan) the rim grasp; unknown: [] gives it none.
 grasp:
   strategies:
     bottle: [bottle_side]
     plate: [plate_rim, bottle_side]
     mug: [mug_handle, hough_handle, bottle_side]
-    unknown: [bottle_side]
+    unknown: [bottle_side, plate_rim]
   gripper:
     max_opening: 0.085
     finger_depth: 0.04
@@ -86,21 +87,22 @@ scene:
     enabled: true
     tolerance_m: 0.003
     min_points: 3
-  # For a frame's objects these keys replace the file's own. No outlier removal: on the 38 real
-  # Kinect segments StatisticalOutlierRemoval changed no class and cost 28 of the 34 ms per object
-  # (the clustering already leaves out what stands apart); no Hough fallback for a mug whose
-  # handle is not visible (46 ms a call).
+  # For a frame's objects these keys replace the file's own: the same filters (the bundle was
+  # trained with them); no Hough fallback for a mug whose handle is not visible (46 ms a call).
   pipeline:
     filters:
       - type: voxel_grid
         leaf_size_m: 0.003
         min_points_per_voxel: 1
+      - type: voxel_neighbour_outlier_removal
+        cell_size_m: 0.003
+        min_block_points: 5
     grasp:
       strategies:
         bottle: [bottle_side]
         plate: [plate_rim, bottle_side]
         mug: [mug_handle, bottle_side]
-        unknown: [bottle_side]
+        unknown: [bottle_side, plate_rim]
       gripper:
         max_opening: 0.085
         finger_depth: 0.04

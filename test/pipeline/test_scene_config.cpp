@@ -132,7 +132,10 @@ TEST(SceneConfig, TheShippedConfigurationHasOne)
   ASSERT_TRUE(config.scene->table.expected_up);
   EXPECT_TRUE(config.scene->table.expected_up->isApprox(Eigen::Vector3f(0.f, -1.f, 0.f)));
   ASSERT_TRUE(config.scene->object_pipeline);
-  EXPECT_EQ(config.scene->object_pipeline->filters.size(), 1u);
+  // The frame's objects go through the filters the bundle was trained with.
+  ASSERT_EQ(config.scene->object_pipeline->filters.size(), config.filters.size());
+  for (std::size_t i = 0; i < config.filters.size(); ++i)
+    EXPECT_EQ(config.scene->object_pipeline->filters[i].type, config.filters[i].type) << i;
   EXPECT_EQ(config.scene->object_pipeline->model_folder, config.model_folder);
 }
 

@@ -11,11 +11,10 @@ filters:
   - type: voxel_grid
     leaf_size_m: 0.003
     min_points_per_voxel: 1
-  # Drop flying pixels at depth edges: a point whose mean distance to its 20 nearest neighbours
-  # is more than 2 standard deviations above the cloud's mean is removed.
-  - type: outlier_removal
-    mean_k: 20
-    stddev_multiplier: 2.0
+  # Drop flying pixels at depth edges and isolated specks (as the shipped file).
+  - type: voxel_neighbour_outlier_removal
+    cell_size_m: 0.003
+    min_block_points: 5
 
 # What the bundle was trained with (alignForSignature): stood upright on +Z, centred, with the
 # principal horizontal axis along +X.
@@ -25,7 +24,7 @@ alignment:
   centre: bounding_box
 
 # The signature the bundle was trained on (a different one is a ModelError on load).
-signature: ours
+signature: ours+profile
 
 # The bundle folder, relative to this file.
 model: .
@@ -42,7 +41,7 @@ grasp:
     bottle: [bottle_side]
     plate: [plate_rim, bottle_side]
     mug: [mug_handle, hough_handle, bottle_side]
-    unknown: [bottle_side]
+    unknown: [bottle_side, plate_rim]
   gripper:
     max_opening: 0.085
     finger_depth: 0.04
@@ -75,10 +74,7 @@ scene:
     enabled: true
     tolerance_m: 0.003
     min_points: 3
-  # For a frame's objects these keys replace the file's own. No outlier removal: on the 38 real
-  # Kinect segments it changes no class and costs 28 of the 34 ms per object (the clustering
-  # already leaves out what stands apart); no Hough fallback for a mug whose handle is not
-  # visible (46 ms a call).
+  # For a frame's objects these keys replace the file's own: a 6 mm grid here.
   pipeline:
     filters:
       - type: voxel_grid
@@ -89,7 +85,7 @@ scene:
         bottle: [bottle_side]
         plate: [plate_rim, bottle_side]
         mug: [mug_handle, bottle_side]
-        unknown: [bottle_side]
+        unknown: [bottle_side, plate_rim]
       gripper:
         max_opening: 0.085
         finger_depth: 0.04
