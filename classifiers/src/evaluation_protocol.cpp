@@ -169,10 +169,13 @@ runExperiment(const ExperimentData& data, const ExperimentSpec& spec,
         if (spec.grid)
           parameters = gridSearch(train_table, train_objects, inner, spec.classes,
                                   spec.parameters, spec.grid_values);
+        // On the training renderer's views of the tested kind: a renderer kept for testing
+        // (tested_partial) must not choose the threshold.
         if (spec.calibrate_rejection)
           parameters.rejection_margin =
-              calibrateRejectionMargin(train_table, *test_table, train_objects, inner,
-                                       spec.classes, parameters)
+              calibrateRejectionMargin(
+                  train_table, spec.views == ViewProtocol::partial ? data.partial : data.full,
+                  train_objects, inner, spec.classes, parameters)
                   .margin;
       }
       result.chosen.push_back(parameters);
