@@ -1,5 +1,6 @@
 // pcl_grasp_eval --real and pcl_grasp_train --real on a tiny generated dataset: meshes written as
 // PLY files, "real" views written as PCD files from generated objects, in both manifest layouts.
+#include "mesh_manifest.h"
 #include "test_support.h"
 
 #include <pcl_grasp/filters/mesh_sampler.h>
@@ -42,16 +43,9 @@ protected:
     fs::create_directories(dir_.path() / "objects");
     fs::create_directories(dir_.path() / "real_views");
     fs::create_directories(dir_.path() / "real_segments");
-    std::ostringstream manifest;
-    manifest << "path\tlabel\tambiguous\tquality\tup\tR\tscale_to_m\tmetric\theight_m\twidth_m\t"
-                "dup_group\tsource\tsource_repo\toriginal_path\tcommit\tlicense\tnote\n";
+    pcl_grasp_test::MeshManifest manifest(dir_);
     const auto add = [&](const std::string& name, const std::string& label,
-                         const pcl_grasp::TriangleMesh& mesh) {
-      const std::string relative = "objects/" + name + ".ply";
-      pcl_grasp::io::writePlyMesh(dir_.file(relative), mesh);
-      manifest << relative << '\t' << label << "\t0\tok\t+Z\t1,0,0,0,1,0,0,0,1\t1\t1\t0\t0\t"
-               << name << "\tgenerated\t-\t-\t-\tnone\t\n";
-    };
+                         const pcl_grasp::TriangleMesh& mesh) { manifest.add(name, label, mesh); };
     for (int i = 0; i < 4; ++i) {
       const float s = 1.f + 0.1f * static_cast<float>(i);
       synthetic::BottleParameters bottle;
@@ -67,7 +61,7 @@ protected:
       mug.height *= s;
       add("mug" + std::to_string(i), "mug", synthetic::makeMug(mug));
     }
-    pcl_grasp_test::writeFile(dir_.file("manifest.tsv"), manifest.str());
+    manifest.write();
 
     // real_views layout: category and instance columns.
     std::ostringstream views;

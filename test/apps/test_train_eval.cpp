@@ -1,4 +1,5 @@
 #include "json_lines.h"
+#include "mesh_manifest.h"
 #include "test_support.h"
 
 #include <pcl_grasp/io/ply_writer.h>
@@ -33,16 +34,9 @@ protected:
   SetUp() override
   {
     std::filesystem::create_directories(dir_.path() / "objects");
-    std::ostringstream manifest;
-    manifest << "path\tlabel\tambiguous\tquality\tup\tR\tscale_to_m\tmetric\theight_m\twidth_m\t"
-                "dup_group\tsource\tsource_repo\toriginal_path\tcommit\tlicense\tnote\n";
+    pcl_grasp_test::MeshManifest manifest(dir_);
     const auto add = [&](const std::string& name, const std::string& label,
-                         const pcl_grasp::TriangleMesh& mesh) {
-      const std::string relative = "objects/" + name + ".ply";
-      pcl_grasp::io::writePlyMesh(dir_.file(relative), mesh);
-      manifest << relative << '\t' << label << "\t0\tok\t+Z\t1,0,0,0,1,0,0,0,1\t1\t1\t0\t0\t"
-               << name << "\tgenerated\t-\t-\t-\tnone\t\n";
-    };
+                         const pcl_grasp::TriangleMesh& mesh) { manifest.add(name, label, mesh); };
     synthetic::GlassParameters glass;
     add("glass", "bottle", synthetic::makeGlass(glass));
     synthetic::BottleParameters bottle;
@@ -84,11 +78,12 @@ protected:
     add("mug_tall", "mug", synthetic::makeMug(mug));
     // Rows that must not be scored: an ambiguous one and a broken one whose file is missing.
     pcl_grasp::io::writePlyMesh(dir_.file("objects/box_ambiguous.ply"), synthetic::makeBox());
-    manifest << "objects/box_ambiguous.ply\tmug\t1\tok\t+Z\t1,0,0,0,1,0,0,0,1\t1\t1\t0\t0\t\t"
-                "generated\t-\t-\t-\tnone\ta handle?\n"
-             << "objects/missing.ply\tbottle\t0\tbroken\t+Z\t1,0,0,0,1,0,0,0,1\t1\t1\t0\t0\t\t"
-                "generated\t-\t-\t-\tnone\ta fragment\n";
-    pcl_grasp_test::writeFile(manifest_path(), manifest.str());
+    manifest.addRows(
+        "objects/box_ambiguous.ply\tmug\t1\tok\t+Z\t1,0,0,0,1,0,0,0,1\t1\t1\t0\t0\t\t"
+        "generated\t-\t-\t-\tnone\ta handle?\n"
+        "objects/missing.ply\tbottle\t0\tbroken\t+Z\t1,0,0,0,1,0,0,0,1\t1\t1\t0\t0\t\t"
+        "generated\t-\t-\t-\tnone\ta fragment\n");
+    manifest.write();
   }
 
   std::string
