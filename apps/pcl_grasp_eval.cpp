@@ -304,6 +304,7 @@ main(int argc, char** argv)
   return pcl_grasp_apps::runApp("pcl_grasp_eval", [&]() {
     std::string manifest_path, signatures_text, kernels_text, splits_text, views_text;
     std::string json_path, markdown_path, test_renderer_name;
+    bool test_without_artefacts = false;
     std::vector<std::string> real_paths, real_segment_paths;
     bool no_real_training = false;
     std::size_t real_max_views = 0;
@@ -364,6 +365,9 @@ main(int argc, char** argv)
         "test-renderer", po::value(&test_renderer_name),
         "test partial views made by this renderer alone (scanner or hpr), noise scale 1; "
         "--renderers and --noise-scale-* then make only the training views")(
+        "test-without-artefacts", po::bool_switch(&test_without_artefacts),
+        "with --test-renderer: tested views without grazing dropout, edge shadows and the "
+        "--min-height cut (an ideal camera)")(
         "json", po::value(&json_path), "write every result as JSON to this file")(
         "markdown,o", po::value(&markdown_path), "write the Markdown report here, not to stdout")(
         "quiet,q", po::bool_switch(&quiet), "no progress bars");
@@ -398,6 +402,8 @@ main(int argc, char** argv)
       makeSignatureEstimator(name);  // unknown names fail before the long work starts
     if (!test_renderer_name.empty())
       parseViewRenderer(test_renderer_name);
+    if (test_without_artefacts && test_renderer_name.empty())
+      throw ParameterError("--test-without-artefacts needs --test-renderer");
     real_paths.insert(real_paths.end(), real_segment_paths.begin(), real_segment_paths.end());
     std::vector<RealSegmentEntry> segments;
     std::vector<std::string> real_sets;
@@ -465,6 +471,12 @@ main(int argc, char** argv)
       test_parameters.renderers = {parseViewRenderer(test_renderer_name)};
       // One fixed camera, as unseen data has: the training noise range does not apply.
       test_parameters.min_noise_scale = test_parameters.max_noise_scale = 1.0;
+      if (test_without_artefacts) {
+        const ViewProtocolParameters ideal;
+        test_parameters.max_incidence_deg = ideal.max_incidence_deg;
+        test_parameters.edge_shadow_px = ideal.edge_shadow_px;
+        test_parameters.min_height_m = ideal.min_height_m;
+      }
       tested_partial_views = makeDatasetViews(
           objects, ViewProtocol::partial, test_parameters,
           [&](std::size_t d, std::size_t t) { bar.update("tested partial views", d, t); });
@@ -654,9 +666,15 @@ main(int argc, char** argv)
     md << "). Full views: " << view_parameters.full_points << " surface points; partial views: "
        << view_parameters.partial_views << " per object (renderers "
        << toString(view_parameters.renderers) << ", depth noise x["
-       << view_parameters.min_noise_scale << ", " << view_parameters.max_noise_scale << "]), " << partial_views.skipped_views
+       << view_parameters.min_noise_scale << ", " << view_parameters.max_noise_scale
+       << "], elevation " << view_parameters.min_elevation_deg << "-"
+       << view_parameters.max_elevation_deg << " deg, grazing dropout above "
+       << view_parameters.max_incidence_deg << " deg, edge shadow "
+       << view_parameters.edge_shadow_px << " px, points from " << view_parameters.min_height_m
+       << " m above the table, in " << view_parameters.artefact_fraction << " of the views), " << partial_views.skipped_views
        << " skipped, " << hidden_handle_count << " mug views without the handle tested apart"
-       << (tested_partial_views ? "; tested partial views by " + test_renderer_name + " only, " +
+       << (tested_partial_views ? "; tested partial views by " + test_renderer_name + " only" +
+                                      (test_without_artefacts ? " (ideal camera), " : ", ") +
                                       std::to_string(tested_partial_views->skipped_views) +
                                       " skipped"
                                 : std::string())

@@ -194,6 +194,14 @@ run(int argc, char** argv)
     ("distance-max", po::value(&range.distance_max_m)->default_value(range.distance_max_m),
      "views: farthest camera distance to the target (m)")
     ("noise", po::bool_switch(&camera.add_noise), "views: Kinect axial depth noise")
+    ("max-incidence", po::value(&camera.max_incidence_deg)->default_value(camera.max_incidence_deg),
+     "views: no measurement where the ray meets the surface more than this many degrees from its "
+     "normal (grazing dropout; 90: off)")
+    ("edge-shadow", po::value(&camera.edge_shadow_px)->default_value(camera.edge_shadow_px),
+     "views: no measurement within this many pixels of a surface more than --edge-jump nearer "
+     "(the far side of depth edges; 0: off)")
+    ("edge-jump", po::value(&camera.edge_jump_m)->default_value(camera.edge_jump_m),
+     "views: depth step that makes an edge (m)")
     ("organized", po::bool_switch(&camera.organized), "views: width x height, NaN for misses")
     ("width", po::value(&in.width)->default_value(in.width), "views: image width (pixels)")
     ("height", po::value(&in.height)->default_value(in.height), "views: image height (pixels)")

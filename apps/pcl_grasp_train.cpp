@@ -232,6 +232,13 @@ main(int argc, char** argv)
         {"renderers", toString(view_parameters.renderers)},
         {"noise_scale", std::to_string(view_parameters.min_noise_scale) + "," +
                             std::to_string(view_parameters.max_noise_scale)},
+        {"elevation_deg", std::to_string(view_parameters.min_elevation_deg) + "," +
+                              std::to_string(view_parameters.max_elevation_deg)},
+        {"max_incidence_deg", std::to_string(view_parameters.max_incidence_deg)},
+        {"edge_shadow", std::to_string(view_parameters.edge_shadow_px) + " px, " +
+                            std::to_string(view_parameters.edge_jump_m) + " m"},
+        {"min_height_m", std::to_string(view_parameters.min_height_m)},
+        {"artefact_fraction", std::to_string(view_parameters.artefact_fraction)},
         {"skipped_views", std::to_string(skipped_views)},
         {"hidden_handle_views_left_out", std::to_string(hidden_handle_views)},
         {"preprocessing", preprocessing.toString()},

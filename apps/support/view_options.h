@@ -36,6 +36,25 @@ addViewOptions(boost::program_options::options_description& options,
       "smallest multiple of the Kinect axial noise sigma, drawn per partial view")(
       "noise-scale-max", po::value(&views.max_noise_scale)->default_value(views.max_noise_scale),
       "largest multiple of the Kinect axial noise sigma")(
+      "elevation-min", po::value(&views.min_elevation_deg)->default_value(views.min_elevation_deg),
+      "lowest camera elevation of a partial view above the table (degrees)")(
+      "elevation-max", po::value(&views.max_elevation_deg)->default_value(views.max_elevation_deg),
+      "highest camera elevation (degrees)")(
+      "max-incidence", po::value(&views.max_incidence_deg)->default_value(views.max_incidence_deg),
+      "scanner views: no point where the ray meets the surface more than this many degrees from "
+      "its normal (grazing dropout; 90: off)")(
+      "edge-shadow", po::value(&views.edge_shadow_px)->default_value(views.edge_shadow_px),
+      "scanner views: no point within this many pixels of a surface more than --edge-jump "
+      "nearer (the far side of depth edges; 0: off)")(
+      "edge-jump", po::value(&views.edge_jump_m)->default_value(views.edge_jump_m),
+      "depth step that makes an edge (m)")(
+      "min-height", po::value(&views.min_height_m)->default_value(views.min_height_m),
+      "partial views: drop points lower than this above the table (m), as a tabletop "
+      "segmenter does")(
+      "artefact-fraction",
+      po::value(&views.artefact_fraction)->default_value(views.artefact_fraction),
+      "share of the partial views made with --max-incidence, --edge-shadow and --min-height "
+      "(drawn per view; the others by an ideal camera)")(
       "voxel-leaf", po::value(&filters.voxel_leaf_m)->default_value(filters.voxel_leaf_m),
       "VoxelGrid leaf (m) applied to every view before the signature; 0: off (use the "
       "pipeline's filter settings)")(

@@ -103,6 +103,8 @@ partialViews(const TriangleMesh& mesh, const Eigen::Affine3f& placement,
   std::uniform_real_distribution<double> noise_scale_dist(parameters.min_noise_scale,
                                                           parameters.max_noise_scale);
   const bool draw_noise_scale = parameters.min_noise_scale < parameters.max_noise_scale;
+  std::uniform_real_distribution<double> artefact_dist(0.0, 1.0);
+  const bool draw_artefacts = parameters.artefact_fraction > 0.0 && parameters.artefact_fraction < 1.0;
   VirtualScanner scanner;
   HiddenPointRemovalScanner hpr_scanner;
   for (std::size_t v = 0; v < parameters.partial_views; ++v) {
@@ -118,6 +120,8 @@ partialViews(const TriangleMesh& mesh, const Eigen::Affine3f& placement,
       pose.renderer = renderer;
       const std::uint32_t noise_seed = static_cast<std::uint32_t>(engine());
       pose.noise_scale = draw_noise_scale ? noise_scale_dist(engine) : parameters.min_noise_scale;
+      pose.artefacts = draw_artefacts ? artefact_dist(engine) < parameters.artefact_fraction
+                                      : parameters.artefact_fraction > 0.0;
 
       const Eigen::Affine3f object_pose =
           Eigen::AngleAxisf(static_cast<float>(pose.yaw_rad), Eigen::Vector3f::UnitZ()) *
@@ -132,6 +136,11 @@ partialViews(const TriangleMesh& mesh, const Eigen::Affine3f& placement,
         p.noise_scale = static_cast<float>(pose.noise_scale);
         p.seed = noise_seed;
         p.organized = false;
+        if (pose.artefacts) {
+          p.max_incidence_deg = static_cast<float>(parameters.max_incidence_deg);
+          p.edge_shadow_px = parameters.edge_shadow_px;
+          p.edge_jump_m = static_cast<float>(parameters.edge_jump_m);
+        }
         scanner.setInputMesh(transformedCopy(mesh, object_pose));
         scanner.setParameters(p);
         scanner.scan(cloud);
@@ -154,6 +163,13 @@ partialViews(const TriangleMesh& mesh, const Eigen::Affine3f& placement,
         hpr_scanner.setInputMesh(transformedCopy(mesh, object_pose));
         hpr_scanner.setParameters(h);
         hpr_scanner.scan(cloud);
+      }
+      if (pose.artefacts && parameters.min_height_m > 0.0) {
+        // placement stood the mesh on z = 0: the table.
+        const float lowest = static_cast<float>(parameters.min_height_m);
+        cloud.erase(std::remove_if(cloud.begin(), cloud.end(),
+                                   [lowest](const pcl::PointXYZ& q) { return q.z < lowest; }),
+                    cloud.end());
       }
       if (cloud.size() < parameters.min_partial_points) {
         ++report.redraws;
@@ -271,6 +287,15 @@ validateViewProtocolParameters(const ViewProtocolParameters& p)
           "must be a finite number >= 0");
   require(std::isfinite(p.max_noise_scale) && p.max_noise_scale >= p.min_noise_scale,
           "max_noise_scale", "must be finite and >= min_noise_scale");
+  require(p.max_incidence_deg > 0.0 && p.max_incidence_deg <= 90.0, "max_incidence_deg",
+          "must be in (0, 90]");
+  require(p.edge_shadow_px >= 0 && p.edge_shadow_px <= 16, "edge_shadow_px", "must be in [0, 16]");
+  require(std::isfinite(p.edge_jump_m) && p.edge_jump_m > 0.0, "edge_jump_m",
+          "must be a positive finite number");
+  require(std::isfinite(p.min_height_m) && p.min_height_m >= 0.0, "min_height_m",
+          "must be a finite number >= 0");
+  require(p.artefact_fraction >= 0.0 && p.artefact_fraction <= 1.0, "artefact_fraction",
+          "must be in [0, 1]");
   require(p.hpr_sample_points >= 4 && p.hpr_sample_points <= MeshSampler::kMaxPoints,
           "hpr_sample_points",
           "must be in [4, " + std::to_string(MeshSampler::kMaxPoints) + "] (got " +

@@ -110,6 +110,12 @@ VirtualScanner::validateParameters() const
           "must be a finite number >= 0", parameters_.min_depth_m);
   require(parameters_.noise_scale >= 0.f && std::isfinite(parameters_.noise_scale), "noise_scale",
           "must be a finite number >= 0", parameters_.noise_scale);
+  require(parameters_.max_incidence_deg > 0.f && parameters_.max_incidence_deg <= 90.f,
+          "max_incidence_deg", "must be in (0, 90]", parameters_.max_incidence_deg);
+  require(parameters_.edge_shadow_px >= 0 && parameters_.edge_shadow_px <= 16, "edge_shadow_px",
+          "must be in [0, 16]", parameters_.edge_shadow_px);
+  require(parameters_.edge_jump_m > 0.f && std::isfinite(parameters_.edge_jump_m), "edge_jump_m",
+          "must be a positive finite number", parameters_.edge_jump_m);
   require(std::isfinite(parameters_.max_depth_m), "max_depth_m", "must be finite",
           parameters_.max_depth_m);
   if (!(parameters_.min_depth_m < parameters_.max_depth_m))
@@ -269,6 +275,31 @@ VirtualScanner::render()
                                               : std::numeric_limits<float>::quiet_NaN();
 }
 
+std::vector<bool>
+VirtualScanner::edgeShadow() const
+{
+  const int r = parameters_.edge_shadow_px;
+  if (r == 0)
+    return {};
+  const int width = parameters_.intrinsics.width, height = parameters_.intrinsics.height;
+  const float jump = parameters_.edge_jump_m;
+  std::vector<bool> shadowed(depth_image_.size(), false);
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      const std::size_t p = static_cast<std::size_t>(v) * width + u;
+      const float z = depth_image_[p];
+      if (std::isnan(z))
+        continue;
+      for (int dv = std::max(-r, -v); dv <= std::min(r, height - 1 - v) && !shadowed[p]; ++dv)
+        for (int du = std::max(-r, -u); du <= std::min(r, width - 1 - u); ++du)
+          if (depth_image_[p + static_cast<std::ptrdiff_t>(dv) * width + du] < z - jump) {
+            shadowed[p] = true;
+            break;
+          }
+    }
+  return shadowed;
+}
+
 void
 VirtualScanner::measure()
 {
@@ -284,12 +315,28 @@ VirtualScanner::measure()
     return r * std::cos(2.0 * M_PI * uniform_open01());
   };
 
+  const CameraIntrinsics& in = parameters_.intrinsics;
+  const bool drop_grazing = parameters_.max_incidence_deg < 90.f;
+  const double min_cos_incidence = std::cos(parameters_.max_incidence_deg * M_PI / 180.0);
+  auto grazing = [&](std::size_t p) {
+    const Eigen::Vector3i& idx = mesh_->triangles[static_cast<std::size_t>(triangle_image_[p])];
+    const Eigen::Vector3d a = mesh_->vertices[idx[0]].cast<double>();
+    const Eigen::Vector3d normal =
+        (mesh_->vertices[idx[1]].cast<double>() - a).cross(mesh_->vertices[idx[2]].cast<double>() - a);
+    const double u = static_cast<double>(p % in.width), v = static_cast<double>(p / in.width);
+    const Eigen::Vector3d ray = camera_rotation_ * Eigen::Vector3d((u - in.cx) / in.fx,
+                                                                   (v - in.cy) / in.fy, 1.0);
+    return std::abs(normal.dot(ray)) < min_cos_incidence * normal.norm() * ray.norm();
+  };
+
+  const std::vector<bool> shadowed = edgeShadow();
   visible_pixel_count_ = 0;
   for (std::size_t p = 0; p < depth_image_.size(); ++p) {
     float z = depth_image_[p];
     if (std::isnan(z))
       continue;
-    if (z < parameters_.min_depth_m || z > parameters_.max_depth_m) {
+    if (z < parameters_.min_depth_m || z > parameters_.max_depth_m ||
+        (drop_grazing && grazing(p)) || (!shadowed.empty() && shadowed[p])) {
       depth_image_[p] = nan;
       triangle_image_[p] = -1;
       continue;

@@ -242,6 +242,36 @@ TEST_F(TinyDataset, EvalTestsTheViewsOfTheTestRenderer)
   EXPECT_EQ(results.begin()->second.get<int>("test_rows") + apart, 24);
 }
 
+TEST_F(TinyDataset, EvalSensorArtefactsReachTheReportAndTheIdealTestNeedsATestRenderer)
+{
+  const std::string markdown = dir_.file("artefacts.md");
+  std::string output;
+  const std::string common = "--manifest " + quoted(manifest_path()) +
+                             " --signatures ours --kernels linear --splits cv --folds 2 --views "
+                             "partial --points 1000 --partial-views 2 --no-grid -q ";
+  int status = run("pcl_grasp_eval",
+                   common + "--elevation-min 5 --max-incidence 80 --edge-shadow 3 --min-height "
+                            "0.01 --test-renderer scanner --test-without-artefacts -o " +
+                       quoted(markdown),
+                   output);
+  ASSERT_EQ(status, 0) << output;
+  const std::string md = readFile(markdown);
+  EXPECT_NE(md.find("elevation 5-60 deg, grazing dropout above 80 deg, edge shadow 3 px, points "
+                    "from 0.01 m above the table"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("tested partial views by scanner only (ideal camera)"), std::string::npos)
+      << md;
+
+  status = run("pcl_grasp_eval", common + "--test-without-artefacts", output);
+  EXPECT_EQ(status, 1) << output;
+  EXPECT_NE(output.find("--test-without-artefacts needs --test-renderer"), std::string::npos)
+      << output;
+  status = run("pcl_grasp_eval", common + "--edge-shadow 40", output);
+  EXPECT_EQ(status, 1) << output;
+  EXPECT_NE(output.find("edge_shadow_px"), std::string::npos) << output;
+}
+
 TEST_F(TinyDataset, EvalMissingManifestIsOneErrorLineNamingIt)
 {
   const std::string missing = dir_.file("no_such_manifest.tsv");

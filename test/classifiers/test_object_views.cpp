@@ -378,3 +378,67 @@ TEST(ObjectViews, RendererNamesRoundTrip)
   EXPECT_THROW(pcl_grasp::parseViewRenderers(","), pcl_grasp::ParameterError);
   EXPECT_THROW(pcl_grasp::parseViewRenderer("raytracer"), pcl_grasp::ParameterError);
 }
+
+TEST(ObjectViewsPartial, SensorArtefactsDropPointsButNeverAddThem)
+{
+  ViewProtocolParameters ideal, real;
+  ideal.depth_noise = real.depth_noise = false;
+  real.max_incidence_deg = 80.0;
+  real.edge_shadow_px = 3;
+  real.min_height_m = 0.01;
+  ViewReport ideal_report, real_report;
+  const auto ideal_views = pcl_grasp::makeViews(mug(), ViewProtocol::partial, ideal, 5, &ideal_report);
+  const auto real_views = pcl_grasp::makeViews(mug(), ViewProtocol::partial, real, 5, &real_report);
+  ASSERT_EQ(ideal_views.size(), real_views.size());
+  for (std::size_t v = 0; v < real_views.size(); ++v) {
+    // The same draws (artefact_fraction 1 draws nothing): the same camera, a subset of its points.
+    EXPECT_EQ(real_report.poses[v].azimuth_rad, ideal_report.poses[v].azimuth_rad);
+    EXPECT_TRUE(real_report.poses[v].artefacts);
+    EXPECT_LT(real_views[v].size(), ideal_views[v].size());
+    EXPECT_GE(minZ(real_views[v]), 0.01f);
+    EXPECT_LT(minZ(ideal_views[v]), 0.01f);
+  }
+  // None of them: the views of an ideal camera.
+  ViewProtocolParameters none = real;
+  none.artefact_fraction = 0.0;
+  EXPECT_TRUE(sameClouds(pcl_grasp::makeViews(mug(), ViewProtocol::partial, none, 5), ideal_views));
+}
+
+TEST(ObjectViewsPartial, ArtefactFractionIsDrawnPerView)
+{
+  ViewProtocolParameters p;
+  p.depth_noise = false;
+  p.min_height_m = 0.02;
+  p.artefact_fraction = 0.5;
+  p.partial_views = 12;
+  ViewReport report;
+  const auto views = pcl_grasp::makeViews(mug(), ViewProtocol::partial, p, 5, &report);
+  ASSERT_EQ(views.size(), report.poses.size());
+  std::size_t with = 0;
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    with += report.poses[v].artefacts;
+    if (report.poses[v].artefacts)
+      EXPECT_GE(minZ(views[v]), 0.02f);
+    else
+      EXPECT_LT(minZ(views[v]), 0.02f);
+  }
+  EXPECT_GT(with, 0u);
+  EXPECT_LT(with, views.size());
+}
+
+TEST(ObjectViews, RejectsBadSensorArtefactParameters)
+{
+  const auto rejects = [](auto edit) {
+    ViewProtocolParameters p;
+    edit(p);
+    EXPECT_THROW(pcl_grasp::validateViewProtocolParameters(p), pcl_grasp::ParameterError);
+  };
+  rejects([](ViewProtocolParameters& p) { p.max_incidence_deg = 0.0; });
+  rejects([](ViewProtocolParameters& p) { p.max_incidence_deg = 95.0; });
+  rejects([](ViewProtocolParameters& p) { p.edge_shadow_px = -1; });
+  rejects([](ViewProtocolParameters& p) { p.edge_shadow_px = 17; });
+  rejects([](ViewProtocolParameters& p) { p.edge_jump_m = 0.0; });
+  rejects([](ViewProtocolParameters& p) { p.min_height_m = -0.01; });
+  rejects([](ViewProtocolParameters& p) { p.min_height_m = std::nan(""); });
+  rejects([](ViewProtocolParameters& p) { p.artefact_fraction = 1.5; });
+}

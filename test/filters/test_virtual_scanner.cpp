@@ -341,6 +341,100 @@ TEST(VirtualScanner, NoiseMovesPointsAlongTheirPixelRays)
   EXPECT_GT(off_plane, 1000u);  // the noise is there
 }
 
+TEST(VirtualScanner, GrazingDropoutKeepsExactlyThePixelsSeenWithinTheIncidenceLimit)
+{
+  const auto sphere = pcl_grasp::synthetic::makeSphere(0.1f, 96, 48);
+  auto p = frontView(0.8f, 0.1f);
+  VirtualScanner scanner;
+  scan<pcl::PointXYZ>(scanner, sphere, p);
+  const std::vector<float> all_depth = scanner.getDepthImage();
+  const std::vector<int> all_triangles = scanner.getTriangleImage();
+
+  // Reference: a pixel stays when its ray meets its facet within 60 degrees of the facet normal.
+  const double min_cos = std::cos(60.0 * M_PI / 180.0);
+  std::size_t expected = 0, dropped = 0;
+  std::vector<bool> keep(all_depth.size(), false);
+  const int width = p.intrinsics.width;
+  for (std::size_t i = 0; i < all_triangles.size(); ++i) {
+    if (all_triangles[i] < 0)
+      continue;
+    const auto& tri = sphere.triangles[static_cast<std::size_t>(all_triangles[i])];
+    const Eigen::Vector3d a = sphere.vertices[tri[0]].cast<double>();
+    const Eigen::Vector3d n = (sphere.vertices[tri[1]].cast<double>() - a)
+                                  .cross(sphere.vertices[tri[2]].cast<double>() - a)
+                                  .normalized();
+    const Eigen::Vector3d ray = pixelRay(scanner, static_cast<int>(i % width),
+                                         static_cast<int>(i / width)).normalized();
+    keep[i] = std::abs(n.dot(ray)) >= min_cos;
+    (keep[i] ? expected : dropped) += 1;
+  }
+  ASSERT_GT(dropped, 100u);  // the sphere's flanks
+
+  p.max_incidence_deg = 60.f;
+  const auto cloud = scan<pcl::PointXYZ>(scanner, sphere, p);
+  EXPECT_EQ(cloud.size(), expected);
+  const auto& depth = scanner.getDepthImage();
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    ASSERT_EQ(std::isnan(depth[i]), !keep[i]) << "pixel " << i;
+    if (keep[i])
+      EXPECT_EQ(depth[i], all_depth[i]);
+  }
+}
+
+TEST(VirtualScanner, EdgeShadowDropsTheFarSurfaceNextToANearerOne)
+{
+  // A small box 0.2 m in front of a wall: the wall's pixels within 3 px of the box go.
+  TriangleMesh scene = pcl_grasp::synthetic::makeBox(0.6f, 0.02f, 0.6f);
+  TriangleMesh near_box = pcl_grasp::synthetic::makeBox(0.05f, 0.05f, 0.05f);
+  near_box.transform(Eigen::Affine3f(Eigen::Translation3f(0.f, -0.2f, 0.275f)));
+  scene.append(near_box);
+  auto p = frontView(1.2f, 0.3f);
+  VirtualScanner scanner;
+  scan<pcl::PointXYZ>(scanner, scene, p);
+  const std::vector<float> all_depth = scanner.getDepthImage();
+
+  const int width = p.intrinsics.width, height = p.intrinsics.height, r = 3;
+  std::size_t expected = 0, shadowed = 0;
+  std::vector<bool> keep(all_depth.size(), false);
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      const float z = all_depth[static_cast<std::size_t>(v) * width + u];
+      if (std::isnan(z))
+        continue;
+      bool near_edge = false;
+      for (int dv = -r; dv <= r; ++dv)
+        for (int du = -r; du <= r; ++du) {
+          const int uu = u + du, vv = v + dv;
+          if (uu >= 0 && uu < width && vv >= 0 && vv < height &&
+              all_depth[static_cast<std::size_t>(vv) * width + uu] < z - 0.02f)
+            near_edge = true;
+        }
+      keep[static_cast<std::size_t>(v) * width + u] = !near_edge;
+      (near_edge ? shadowed : expected) += 1;
+    }
+  // The box's outline grown by 3 px on every side, minus the box itself.
+  ASSERT_GT(shadowed, 4u * 3u * 20u);
+
+  p.edge_shadow_px = r;
+  p.edge_jump_m = 0.02f;
+  const auto cloud = scan<pcl::PointXYZ>(scanner, scene, p);
+  EXPECT_EQ(cloud.size(), expected);
+  const auto& depth = scanner.getDepthImage();
+  for (std::size_t i = 0; i < depth.size(); ++i)
+    ASSERT_EQ(std::isnan(depth[i]), !keep[i]) << "pixel " << i;
+  // Every pixel of the near box stays.
+  for (const auto& point : cloud)
+    if (point.y < -0.1f)
+      EXPECT_NEAR(point.y, -0.225f, 1e-5f);
+  std::size_t box_points = 0;
+  for (const auto& point : cloud)
+    box_points += point.y < -0.1f;
+  std::size_t box_pixels = 0;
+  for (float z : all_depth)
+    box_pixels += !std::isnan(z) && z < 1.0f;
+  EXPECT_EQ(box_points, box_pixels);
+}
+
 TEST(VirtualScanner, SameSeedSameCloudOtherSeedOtherCloud)
 {
   const auto box = pcl_grasp::synthetic::makeBox(0.3f, 0.3f, 0.3f);
@@ -465,6 +559,11 @@ TEST(VirtualScanner, BadParametersNameTheirField)
       {"up", [](auto& p) { p.up = Eigen::Vector3f::Zero(); }},
       {"min_depth_m", [](auto& p) { p.min_depth_m = p.max_depth_m; }},
       {"min_depth_m", [](auto& p) { p.min_depth_m = -1.f; }},
+      {"max_incidence_deg", [](auto& p) { p.max_incidence_deg = 0.f; }},
+      {"max_incidence_deg", [](auto& p) { p.max_incidence_deg = 91.f; }},
+      {"edge_shadow_px", [](auto& p) { p.edge_shadow_px = -1; }},
+      {"edge_shadow_px", [](auto& p) { p.edge_shadow_px = 17; }},
+      {"edge_jump_m", [](auto& p) { p.edge_jump_m = 0.f; }},
   };
   for (const auto& [field, edit] : cases) {
     VirtualScanner::Parameters p;

@@ -72,6 +72,18 @@ struct ViewProtocolParameters
    * so that the default range [1, 1] leaves the views as they were without it. */
   double min_noise_scale = 1.0;
   double max_noise_scale = 1.0;
+  /** scanner: grazing dropout and edge shadows (VirtualScanner::Parameters max_incidence_deg,
+   * edge_shadow_px and edge_jump_m; 90 and 0 are off). */
+  double max_incidence_deg = 90.0;
+  int edge_shadow_px = 0;
+  double edge_jump_m = 0.02;
+  /** partial: points lower than this above the table are dropped, as a tabletop segmenter drops
+   * them with the table (the real views keep points from 5 mm up); metres, >= 0. */
+  double min_height_m = 0.0;
+  /** Share of the partial views that get the sensor artefacts above (dropout, edge shadows, the
+   * height cut), drawn per view; the others are made by an ideal camera. In [0, 1]; drawn only
+   * strictly between 0 and 1. */
+  double artefact_fraction = 1.0;
   /** hpr: points of the dense surface sample; in [4, MeshSampler::kMaxPoints]. */
   std::size_t hpr_sample_points = 20000;
   double hpr_radius_factor = 100.0;     ///< hpr: flipping radius / farthest point; > 1
@@ -96,6 +108,7 @@ struct ViewPose
   std::size_t attempts = 1;    ///< draws this view took (1 = no redraw)
   ViewRenderer renderer = ViewRenderer::scanner;  ///< partial: the simulator that made it
   double noise_scale = 1.0;    ///< partial: multiple of the axial noise sigma (with depth_noise)
+  bool artefacts = true;       ///< partial: made with the sensor artefacts (artefact_fraction)
 };
 
 /** What makeViews did. */

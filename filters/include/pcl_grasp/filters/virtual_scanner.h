@@ -30,7 +30,9 @@ namespace pcl_grasp
  * so that sensor_orientation_ * (0, 0, 1) is the viewing direction.
  *
  * Optional depth noise follows the Kinect axial model of Nguyen et al. (2012),
- * sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 metres, applied along the pixel ray. Same mesh,
+ * sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 metres, applied along the pixel ray; optional grazing
+ * dropout (max_incidence_deg) removes hits seen nearly edge-on and edge shadows (edge_shadow_px)
+ * the far side of depth edges, as real depth cameras do. Same mesh,
  * parameters and seed always give the same cloud.
  *
  * \code
@@ -74,6 +76,16 @@ public:
     float max_depth_m = 4.0f;  ///< farthest measurable depth, metres; > min_depth_m
     bool add_noise = false;    ///< add Kinect axial depth noise
     float noise_scale = 1.f;   ///< multiplies noiseSigma when add_noise; finite, >= 0
+    /** A pixel whose ray meets its surface more than this many degrees from the surface normal
+     * gives no measurement (a structured-light camera loses surfaces seen at a grazing angle: a
+     * cylinder's flanks, a rim's top); in (0, 90], 90 keeps every hit. */
+    float max_incidence_deg = 90.f;
+    /** A pixel with a surface more than edge_jump_m nearer within edge_shadow_px pixels (a square
+     * window) gives no measurement: a structured-light camera's correlation window loses the far
+     * side of a depth edge (the inside wall behind a mug's rim, the table behind a handle). In
+     * [0, 16]; 0 keeps them. */
+    int edge_shadow_px = 0;
+    float edge_jump_m = 0.02f;  ///< depth step that makes an edge, metres; > 0
     std::uint32_t seed = 0;    ///< seed of the noise engine (std::mt19937)
     /** true: a width x height cloud with NaN points for pixels without a measurement;
      * false: only the measured points, row-major pixel order, dense. */
@@ -123,7 +135,11 @@ private:
   void renderAndMeasure();
   /** Nearest hit of each pixel ray, before range limits and noise. */
   void render();
-  /** Drops depths out of range, adds noise, counts the visible pixels. */
+  /** Pixels of the rendered depth image in the shadow of a nearer edge (edge_shadow_px); empty
+   * when off. */
+  std::vector<bool> edgeShadow() const;
+  /** Drops depths out of range, grazing hits and edge shadows, adds noise, counts the visible
+   * pixels. */
   void measure();
 
   TriangleMesh::ConstPtr mesh_;
