@@ -26,7 +26,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
@@ -34,7 +33,6 @@
 
 namespace
 {
-namespace fs = std::filesystem;
 namespace po = boost::program_options;
 using pcl_grasp::ParameterError;
 using pcl_grasp_apps::expandInputs;
@@ -209,7 +207,7 @@ run(int argc, char** argv)
       pcl_grasp::loadPipelineConfig(config_path.empty() ? pcl_grasp::defaultConfigPath()
                                                         : config_path);
   if (!model.empty())
-    config.model_folder = fs::absolute(model).lexically_normal().string();
+    pcl_grasp::setModelFolder(config, model);
   if (!vm["up"].defaulted())
     config.alignment.up = up_axis;
   pcl_grasp::Pipeline<pcl::PointXYZ> pipeline(config);

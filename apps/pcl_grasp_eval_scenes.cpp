@@ -201,7 +201,7 @@ run(int argc, char** argv)
   pcl_grasp::PipelineConfig config = pcl_grasp::loadPipelineConfig(
       config_path.empty() ? pcl_grasp::defaultConfigPath() : config_path);
   if (!model.empty())
-    config.model_folder = fs::absolute(model).lexically_normal().string();
+    pcl_grasp::setModelFolder(config, model);
   std::unique_ptr<pcl_grasp::ScenePipeline<pcl::PointXYZRGBA>> pipeline;
   std::map<std::string, pcl_grasp::ObservedFrame> given;
   if (classify_json.empty())

@@ -15,7 +15,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -24,7 +23,6 @@ namespace pcl_grasp_apps
 {
 namespace
 {
-namespace fs = std::filesystem;
 
 std::string
 withoutPrefix(const std::string& message, const std::string& path)
@@ -88,17 +86,8 @@ classifyScenes(const SceneClassifyOptions& options, const std::string& app)
     throw ParameterError("no frame files given (see --help)");
   pcl_grasp::PipelineConfig config = pcl_grasp::loadPipelineConfig(
       options.config_path.empty() ? pcl_grasp::defaultConfigPath() : options.config_path);
-  if (!options.model.empty()) {
-    const std::string folder = fs::absolute(options.model).lexically_normal().string();
-    config.model_folder = folder;
-    if (config.scene && config.scene->object_pipeline) {
-      auto scene = std::make_shared<pcl_grasp::SceneConfig>(*config.scene);
-      auto objects = std::make_shared<pcl_grasp::PipelineConfig>(*scene->object_pipeline);
-      objects->model_folder = folder;
-      scene->object_pipeline = objects;
-      config.scene = scene;
-    }
-  }
+  if (!options.model.empty())
+    pcl_grasp::setModelFolder(config, options.model);
   if (options.up) {
     auto scene = std::make_shared<pcl_grasp::SceneConfig>(config.scene ? *config.scene
                                                                         : pcl_grasp::SceneConfig{});

@@ -49,21 +49,17 @@ loadConfig(const std::string& path, const std::optional<std::string>& model,
   pcl_grasp::PipelineConfig config = pcl_grasp::loadPipelineConfig(path);
   if (model) {
     requireExists(*model);
-    config.model_folder = fs::absolute(*model).lexically_normal().string();
+    pcl_grasp::setModelFolder(config, *model);
   }
   if (gripper) {
     gripper->validate();
     config.grasp_plan.gripper = *gripper;
   }
-  // The objects of a frame go through the scene section's own pipeline: the same model and
-  // gripper there (as pcl_grasp_classify --scene --model does).
-  if ((model || gripper) && config.scene && config.scene->object_pipeline) {
+  // The objects of a frame go through the scene section's own pipeline: the same gripper there.
+  if (gripper && config.scene && config.scene->object_pipeline) {
     auto scene = std::make_shared<pcl_grasp::SceneConfig>(*config.scene);
     auto objects = std::make_shared<pcl_grasp::PipelineConfig>(*scene->object_pipeline);
-    if (model)
-      objects->model_folder = config.model_folder;
-    if (gripper)
-      objects->grasp_plan.gripper = *gripper;
+    objects->grasp_plan.gripper = *gripper;
     scene->object_pipeline = objects;
     config.scene = scene;
   }

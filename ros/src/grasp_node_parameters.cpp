@@ -4,7 +4,6 @@
 #include <pcl_grasp/pipeline/scene_config.h>
 
 #include <cmath>
-#include <filesystem>
 #include <memory>
 #include <vector>
 
@@ -97,18 +96,10 @@ pcl_grasp::PipelineConfig
 GraspNodeParameters::pipelineConfig() const
 {
   pcl_grasp::PipelineConfig config = pcl_grasp::loadPipelineConfig(config_path);
+  if (!model_folder.empty())
+    pcl_grasp::setModelFolder(config, model_folder);
   auto scene = std::make_shared<pcl_grasp::SceneConfig>(config.scene ? *config.scene
                                                                       : pcl_grasp::SceneConfig{});
-  if (!model_folder.empty()) {
-    const std::string folder =
-        std::filesystem::absolute(model_folder).lexically_normal().string();
-    config.model_folder = folder;
-    if (scene->object_pipeline) {
-      auto objects = std::make_shared<pcl_grasp::PipelineConfig>(*scene->object_pipeline);
-      objects->model_folder = folder;
-      scene->object_pipeline = objects;
-    }
-  }
   // With an up_frame the node sets the up of each cloud's frame before running on it.
   const std::optional<Eigen::Vector3f> up_here = up_frame.empty() ? up : std::nullopt;
   if (mode == GraspNodeMode::scene) {

@@ -93,6 +93,27 @@ TEST(SceneConfig, PipelineKeysReplaceTheFilesForTheObjects)
   EXPECT_EQ(config.filters.size(), 2u);
 }
 
+TEST(SceneConfig, SetModelFolderPointsTheObjectsPipelineAtTheSameBundle)
+{
+  auto config = parsePipelineConfig(kBase + "model: m\n"
+                                            "scene:\n"
+                                            "  pipeline:\n"
+                                            "    filters: [{type: voxel_grid, leaf_size_m: 0.005}]\n",
+                                    "/base", "test.yaml");
+  const auto before = config.scene->object_pipeline;
+  pcl_grasp::setModelFolder(config, "/other/bundle/../bundle");
+  EXPECT_EQ(config.model_folder, "/other/bundle");
+  ASSERT_TRUE(config.scene && config.scene->object_pipeline);
+  EXPECT_EQ(config.scene->object_pipeline->model_folder, "/other/bundle");
+  EXPECT_EQ(config.scene->object_pipeline->filters.size(), 1u);
+  // A copy: a configuration shared with another user keeps its bundle.
+  EXPECT_EQ(before->model_folder, "/base/m");
+
+  auto plain = parsePipelineConfig(kBase, "/base");
+  pcl_grasp::setModelFolder(plain, "/x/y");
+  EXPECT_EQ(plain.model_folder, "/x/y");
+}
+
 TEST(SceneConfig, NoExpectedUpWithATilde)
 {
   const auto config = parsePipelineConfig(kBase + "scene:\n  table: {up: ~}\n", "/base");

@@ -488,6 +488,19 @@ loadPipelineConfig(const std::string& path)
   return parsePipelineConfig(text.str(), folder.string(), path);
 }
 
+void
+setModelFolder(PipelineConfig& config, const std::string& folder)
+{
+  config.model_folder = fs::absolute(folder).lexically_normal().string();
+  if (config.scene && config.scene->object_pipeline) {
+    auto scene = std::make_shared<SceneConfig>(*config.scene);
+    auto objects = std::make_shared<PipelineConfig>(*scene->object_pipeline);
+    objects->model_folder = config.model_folder;
+    scene->object_pipeline = objects;
+    config.scene = scene;
+  }
+}
+
 std::string
 defaultConfigPath()
 {

@@ -90,6 +90,12 @@ PipelineConfig
 parsePipelineConfig(const std::string& yaml_text, const std::string& base_dir,
                     const std::string& source = "<config>");
 
+/** Points config at the model bundle in folder (made absolute), for its own objects and for the
+ * objects of its scene section's pipeline alike (what --model does in the apps, the node and the
+ * Python module). */
+void
+setModelFolder(PipelineConfig& config, const std::string& folder);
+
 /** The shipped configuration, models/default/pipeline.yaml: the first that exists of
  * $PCL_GRASP_DEFAULT_CONFIG, <prefix>/share/pcl_grasp/models/default/pipeline.yaml (next to the
  * installed library) and the source tree's models/default/pipeline.yaml; if none exists, the
