@@ -47,11 +47,12 @@ model: .
 # max_input_points: 10000000
 
 # Grasp strategies per class, tried in order (the first feasible wins), and the gripper (m).
+# A bottle too wide for the gripper (a wide tin, or a bowl taken for a bottle) gets the rim grasp.
 # An "unknown" object gets the side grasp, which needs no class, or where it is too wide for the
 # gripper (a wide tin, a pan) the rim grasp; unknown: [] gives it none.
 grasp:
   strategies:
-    bottle: [bottle_side]
+    bottle: [bottle_side, plate_rim]
     plate: [plate_rim, bottle_side]
     mug: [mug_handle, hough_handle, bottle_side]
     unknown: [bottle_side, plate_rim]
@@ -99,7 +100,7 @@ scene:
         min_block_points: 5
     grasp:
       strategies:
-        bottle: [bottle_side]
+        bottle: [bottle_side, plate_rim]
         plate: [plate_rim, bottle_side]
         mug: [mug_handle, bottle_side]
         unknown: [bottle_side, plate_rim]
