@@ -1,7 +1,7 @@
 // The classifier stage, one row per call: OneVsRestSvm::predict of the shipped bundle
 // (models/default) and of freshly trained linear and RBF models, its parts (FeatureScaling::apply,
 // decideClass), and loading the bundle. The cost does not depend on the cloud's size (the row has
-// the signature's 14 values whatever the points), so these benchmarks take no size argument.
+// the signature's values whatever the points), so these benchmarks take no size argument.
 #include <pcl_grasp/classifiers/feature_scaling.h>
 #include <pcl_grasp/classifiers/model_bundle.h>
 #include <pcl_grasp/classifiers/one_vs_rest_svm.h>
@@ -43,7 +43,7 @@ defaultBundle()
   return bundle;
 }
 
-/** The signature ("ours") of a 5000-point sample of the generated mug, stood upright: a row the
+/** The shipped signature of a 5000-point sample of the generated mug, stood upright: a row the
  * shipped bundle sees in practice. */
 const std::vector<float>&
 mugRow()
@@ -62,7 +62,9 @@ mugRow()
     align.setInputCloud(sampled);
     Cloud aligned;
     align.filter(aligned);
-    return pcl_grasp::makeSignatureEstimator("ours")->compute(aligned);
+    // The signature the shipped bundle was trained on, as its pipeline.yaml names it.
+    const auto config = pcl_grasp::loadPipelineConfig(pcl_grasp::defaultConfigPath());
+    return pcl_grasp::makeSignatureEstimator(config.signature)->compute(aligned);
   }();
   return row;
 }

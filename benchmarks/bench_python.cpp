@@ -2,9 +2,9 @@
 // against the C++ Pipeline<pcl::PointXYZ>::run on the same clouds, with the same configuration
 // file, in one process (Python is embedded; the module is imported from the build tree).
 //
-// Two configurations, as in bench_pipeline: "target" is models/default/pipeline.yaml without its
-// outlier-removal stage (written to a file at start: voxel grid 3 mm, upright alignment with yaw,
-// signature "ours", the shipped bundle, the default grasp plan), "default" the shipped file.
+// Two configurations, as in bench_pipeline: "shipped" is models/default/pipeline.yaml,
+// "no_outliers" the same without its outlier stage (written to a file at start: voxel grid 3 mm,
+// upright alignment with yaw, the shipped signature and bundle, the default grasp plan).
 //
 // - BM_CppPipelineRun/<config>/<object>/<points>: pipeline.run(cloud);
 // - BM_PythonClassify/<config>/<object>/<points>: pipeline.classify(points) of a
@@ -21,7 +21,7 @@
 //   averaged over the two samples; overhead_us = python_us - cpp_us, what the binding adds to
 //   Pipeline::run (the array's conversion, the GIL, the Result); overhead_percent: overhead_us
 //   over cpp_us;
-// - BM_CppPipelineRun2Threads, BM_PythonClassify2Threads (target, mug, 10k points, wall time): two
+// - BM_CppPipelineRun2Threads, BM_PythonClassify2Threads (shipped, mug, 10k points, wall time): two
 //   threads with a Pipeline each at once. The time per call of each thread equals one thread's if
 //   the two run in parallel (the GIL released) and doubles if they take turns (on an otherwise
 //   idle machine with two cores).
@@ -63,17 +63,19 @@ constexpr std::int64_t kThreadedSize = 10000;
 /** Configuration name -> file. */
 std::map<std::string, std::string> config_files;
 
-/** pipeline.yaml without the outlier removal, in the temporary folder. */
+/** pipeline.yaml without its outlier stage, in the temporary folder. */
 std::string
-writeTargetConfig()
+writeNoOutliersConfig()
 {
   const std::filesystem::path shipped = pcl_grasp::defaultConfigPath();
+  const pcl_grasp::PipelineConfig config = pcl_grasp::loadPipelineConfig(shipped.string());
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "pcl_grasp_bench_python_target.yaml";
+      std::filesystem::temp_directory_path() / "pcl_grasp_bench_python_no_outliers.yaml";
   std::ofstream out(path);
   out << "filters:\n  - type: voxel_grid\n    leaf_size_m: 0.003\n    min_points_per_voxel: 1\n"
       << "alignment: {up: [0, 0, 1], normalize_yaw: true, centre: bounding_box}\n"
-      << "signature: ours\nmodel: " << shipped.parent_path().string() << "\n";
+      << "signature: " << config.signature << "\nmodel: " << shipped.parent_path().string()
+      << "\n";
   return path.string();
 }
 
@@ -257,14 +259,14 @@ registerBenchmarks()
       overhead->Unit(benchmark::kMillisecond);
     }
   }
-  benchmark::RegisterBenchmark("BM_CppPipelineRun2Threads/target/mug",
-                               [](benchmark::State& s) { BM_CppPipelineRun(s, "target", "mug"); })
+  benchmark::RegisterBenchmark("BM_CppPipelineRun2Threads/shipped/mug",
+                               [](benchmark::State& s) { BM_CppPipelineRun(s, "shipped", "mug"); })
       ->Arg(kThreadedSize)
       ->Threads(2)
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_PythonClassify2Threads/target/mug",
-                               [](benchmark::State& s) { BM_PythonClassify(s, "target", "mug"); })
+  benchmark::RegisterBenchmark("BM_PythonClassify2Threads/shipped/mug",
+                               [](benchmark::State& s) { BM_PythonClassify(s, "shipped", "mug"); })
       ->Arg(kThreadedSize)
       ->Threads(2)
       ->UseRealTime()
@@ -278,7 +280,8 @@ main(int argc, char** argv)
   const py::scoped_interpreter interpreter;
   py::module_::import("sys").attr("path").attr("insert")(0, PCL_GRASP_PYTHON_BUILD_DIR);
   py::module_::import("pcl_grasp");
-  config_files = {{"default", pcl_grasp::defaultConfigPath()}, {"target", writeTargetConfig()}};
+  config_files = {{"shipped", pcl_grasp::defaultConfigPath()},
+                  {"no_outliers", writeNoOutliersConfig()}};
   // Set up before any benchmark thread starts: the clouds (sampledObjects caches them) and
   // pybind11's numpy lookup (a function-local static, initialised here rather than by two threads
   // at once).
