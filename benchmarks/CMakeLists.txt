@@ -22,3 +22,21 @@ if(TARGET bench_python)
     PCL_GRASP_PYTHON_BUILD_DIR="${PCL_GRASP_PYTHON_BUILD_DIR}")
   add_dependencies(bench_python pcl_grasp_python)
 endif()
+
+# Smoke runs: every benchmark that uses the shipped bundle runs once at its smallest size, so that
+# a bundle the benchmarks do not match (a signature of another length) fails the tests, not the
+# next benchmark run. The figures come from scripts/benchmarks, never from these.
+set(smoke_filters
+  "bench_classifiers=.*"
+  "bench_pipeline=BM_Pipeline/.*/1000$"
+  "bench_python=BM_(CppPipelineRun|PythonClassify)/.*/1000$")
+foreach(entry ${smoke_filters})
+  string(REPLACE "=" ";" parts "${entry}")
+  list(GET parts 0 bench)
+  list(GET parts 1 filter)
+  if(TARGET ${bench})
+    add_test(NAME benchmarks.smoke.${bench}
+             COMMAND ${bench} --benchmark_filter=${filter} --benchmark_min_time=0.001)
+    set_tests_properties(benchmarks.smoke.${bench} PROPERTIES LABELS benchmarks TIMEOUT 300)
+  endif()
+endforeach()
