@@ -671,7 +671,8 @@ main(int argc, char** argv)
        << view_parameters.max_elevation_deg << " deg, grazing dropout above "
        << view_parameters.max_incidence_deg << " deg, edge shadow "
        << view_parameters.edge_shadow_px << " px, points from " << view_parameters.min_height_m
-       << " m above the table, in " << view_parameters.artefact_fraction << " of the views), " << partial_views.skipped_views
+       << " m above the table, in " << view_parameters.artefact_fraction << " of the views), "
+       << partial_views.skipped_views
        << " skipped, " << hidden_handle_count << " mug views without the handle tested apart"
        << (tested_partial_views ? "; tested partial views by " + test_renderer_name + " only" +
                                       (test_without_artefacts ? " (ideal camera), " : ", ") +

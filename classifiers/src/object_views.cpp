@@ -104,7 +104,8 @@ partialViews(const TriangleMesh& mesh, const Eigen::Affine3f& placement,
                                                           parameters.max_noise_scale);
   const bool draw_noise_scale = parameters.min_noise_scale < parameters.max_noise_scale;
   std::uniform_real_distribution<double> artefact_dist(0.0, 1.0);
-  const bool draw_artefacts = parameters.artefact_fraction > 0.0 && parameters.artefact_fraction < 1.0;
+  const bool draw_artefacts =
+      parameters.artefact_fraction > 0.0 && parameters.artefact_fraction < 1.0;
   VirtualScanner scanner;
   HiddenPointRemovalScanner hpr_scanner;
   for (std::size_t v = 0; v < parameters.partial_views; ++v) {

@@ -321,8 +321,9 @@ VirtualScanner::measure()
   auto grazing = [&](std::size_t p) {
     const Eigen::Vector3i& idx = mesh_->triangles[static_cast<std::size_t>(triangle_image_[p])];
     const Eigen::Vector3d a = mesh_->vertices[idx[0]].cast<double>();
-    const Eigen::Vector3d normal =
-        (mesh_->vertices[idx[1]].cast<double>() - a).cross(mesh_->vertices[idx[2]].cast<double>() - a);
+    const Eigen::Vector3d b = mesh_->vertices[idx[1]].cast<double>();
+    const Eigen::Vector3d c = mesh_->vertices[idx[2]].cast<double>();
+    const Eigen::Vector3d normal = (b - a).cross(c - a);
     const double u = static_cast<double>(p % in.width), v = static_cast<double>(p / in.width);
     const Eigen::Vector3d ray = camera_rotation_ * Eigen::Vector3d((u - in.cx) / in.fx,
                                                                    (v - in.cy) / in.fy, 1.0);

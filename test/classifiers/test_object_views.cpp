@@ -387,7 +387,8 @@ TEST(ObjectViewsPartial, SensorArtefactsDropPointsButNeverAddThem)
   real.edge_shadow_px = 3;
   real.min_height_m = 0.01;
   ViewReport ideal_report, real_report;
-  const auto ideal_views = pcl_grasp::makeViews(mug(), ViewProtocol::partial, ideal, 5, &ideal_report);
+  const auto ideal_views =
+      pcl_grasp::makeViews(mug(), ViewProtocol::partial, ideal, 5, &ideal_report);
   const auto real_views = pcl_grasp::makeViews(mug(), ViewProtocol::partial, real, 5, &real_report);
   ASSERT_EQ(ideal_views.size(), real_views.size());
   for (std::size_t v = 0; v < real_views.size(); ++v) {
