@@ -134,7 +134,9 @@ validateViewProtocolParameters(const ViewProtocolParameters& parameters);
  *   in turn), each with its own yaw, a camera at a random azimuth, elevation in
  *   [min_elevation_deg, max_elevation_deg] and distance in
  *   [min_camera_distance_m, max_camera_distance_m], looking at the centre of the object's bounds,
- *   with depth noise if asked (its scale drawn per view). Both renderers take the same draws, so
+ *   with depth noise if asked (its scale drawn per view) and, in artefact_fraction of them, the
+ *   scanner's grazing dropout and edge shadows and the min_height_m cut (ViewPose::artefacts says
+ *   which). Both renderers take the same draws, so
  *   a view's pose depends on its position in the sequence, not on its renderer. The renderers give
  *   world (table) coordinates; each view is then
  *   turned about Z so that +X points horizontally from the camera towards the cloud's centroid,
