@@ -471,12 +471,8 @@ main(int argc, char** argv)
       test_parameters.renderers = {parseViewRenderer(test_renderer_name)};
       // One fixed camera, as unseen data has: the training noise range does not apply.
       test_parameters.min_noise_scale = test_parameters.max_noise_scale = 1.0;
-      if (test_without_artefacts) {
-        const ViewProtocolParameters ideal;
-        test_parameters.max_incidence_deg = ideal.max_incidence_deg;
-        test_parameters.edge_shadow_px = ideal.edge_shadow_px;
-        test_parameters.min_height_m = ideal.min_height_m;
-      }
+      if (test_without_artefacts)
+        test_parameters.artefact_fraction = 0.0;  // an ideal camera at the same poses
       tested_partial_views = makeDatasetViews(
           objects, ViewProtocol::partial, test_parameters,
           [&](std::size_t d, std::size_t t) { bar.update("tested partial views", d, t); });
